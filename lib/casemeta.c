@@ -48,11 +48,22 @@ int pv_meta_get_soil(const pv_meta *m, pv_soil *s, pv_err *err)
     return pv_soil_check(s, err);
 }
 
+void pv_receiver_name(char buf[PV_RECEIVER_NAME_MAX], double y, double z)
+{
+    char ys[32], zs[32];
+    pv_fmt_exact(ys, sizeof ys, y);
+    pv_fmt_exact(zs, sizeof zs, z);
+    snprintf(buf, PV_RECEIVER_NAME_MAX, "y%s:z%s", ys, zs);
+}
+
 int pv_meta_put_list(pv_meta *m, const char *key, const double *v, size_t n)
 {
     size_t cap = 32 * n + 2, len = 0;
     char *buf = malloc(cap);
-    if (!buf) return -1;
+    if (!buf) {
+        pv_meta_mark_failed(m, key);
+        return -1;
+    }
     buf[0] = 0;
     for (size_t i = 0; i < n; i++) len += snprintf(buf + len, cap - len, "%s%.17g", i ? "," : "", v[i]);
     int rc = pv_meta_set(m, key, "%s", buf);

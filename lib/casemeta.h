@@ -21,6 +21,10 @@ int pv_meta_put_case(pv_meta *m, const pv_ground_case *gc);
 int pv_meta_get_case(const pv_meta *m, pv_ground_case *gc, pv_receiver **rc, pv_err *err);
 /* "permeable,impermeable" -> hyd[], n; error names the bad word. */
 int pv_parse_hydraulic_list(const char *text, pv_hydraulic hyd[PV_HYD_COUNT], int *n, pv_err *err);
+/* The name of a receiver, "y<y>:z<z>" with the shortest exact numbers, so that
+ * distinct receivers never share a name and the name reads back to (y, z). */
+#define PV_RECEIVER_NAME_MAX 72
+void pv_receiver_name(char buf[PV_RECEIVER_NAME_MAX], double y, double z);
 int pv_meta_put_list(pv_meta *m, const char *key, const double *v, size_t n);
 /* Parses a comma list into a malloc'ed array. */
 int pv_meta_get_list(const pv_meta *m, const char *key, double **v, size_t *n, pv_err *err);

@@ -1,5 +1,6 @@
 /* Frame helpers for pvload, pvifft and pvstat (chainframe.h). */
 #include "chainframe.h"
+#include "qstream.h"
 
 #include <math.h>
 #include <string.h>
@@ -75,8 +76,15 @@ void pv_axis_join(const pv_axis *a, char *buf, size_t cap)
 {
     size_t len = 0;
     buf[0] = '\0';
-    for (size_t j = 0; a->labels && j < a->n && len + 1 < cap; j++)
+    for (size_t j = 0; a->labels && j < a->n; j++) {
+        size_t need = strlen(a->labels[j]) + 1;
+        if (len + need + 5 > cap) { /* room for ",..." and the NUL */
+            if (len + 5 <= cap)
+                snprintf(buf + len, cap - len, ",...");
+            return;
+        }
         len += (size_t)snprintf(buf + len, cap - len, "%s%s", j ? "," : "", a->labels[j]);
+    }
 }
 
 int pv_meta_copy_case(pv_meta *dst, const pv_meta *src, const char *const *drop, int history)
@@ -85,16 +93,16 @@ int pv_meta_copy_case(pv_meta *dst, const pv_meta *src, const char *const *drop,
         const char *k = src->kv[e].key;
         if (pv_meta_is_axis_key(k))
             continue;
-        if (!history && strcmp(k, "history") == 0)
-            continue;
+        if ((!history && pv_meta_is_history_key(k)) || strcmp(k, PV_META_CASE_ID) == 0)
+            continue; /* the case id is stamped anew on the frame written */
         int skip = 0;
         for (size_t d = 0; drop && drop[d]; d++)
             if (strcmp(drop[d], k) == 0)
                 skip = 1;
         if (skip)
             continue;
-        int rc = strcmp(k, "history") == 0 ? pv_meta_add(dst, k, "%s", src->kv[e].val)
-                                          : pv_meta_set(dst, k, "%s", src->kv[e].val);
+        int rc = pv_meta_is_history_key(k) ? pv_meta_add(dst, k, "%s", src->kv[e].val)
+                                           : pv_meta_set(dst, k, "%s", src->kv[e].val);
         if (rc)
             return -1;
     }

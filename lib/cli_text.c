@@ -7,15 +7,6 @@
 
 #include "cli_priv.h"
 
-/* Shortest %g form that reads back to the same double. */
-static void fmt_exact(char *buf, size_t len, double v)
-{
-    for (int prec = 6; prec <= 17; prec++) {
-        snprintf(buf, len, "%.*g", prec, v);
-        if (strtod(buf, NULL) == v)
-            return;
-    }
-}
 
 /* Appends s to the growing summary. */
 static int sum_put(char **s, size_t *len, size_t *cap, const char *piece)
@@ -77,7 +68,7 @@ const char *pv_args_summary(const pv_args *a)
         rc = sum_put(&s, &len, &cap, head);
         switch (p->type) {
         case PV_P_DOUBLE:
-            fmt_exact(num, sizeof num, v->d);
+            pv_fmt_exact(num, sizeof num, v->d);
             rc |= sum_put(&s, &len, &cap, num);
             break;
         case PV_P_INT:
@@ -90,7 +81,7 @@ const char *pv_args_summary(const pv_args *a)
         case PV_P_LIST:
             for (size_t j = 0; j < v->nlist && rc == 0; j++) {
                 num[0] = ',';
-                fmt_exact(num + 1, sizeof num - 1, v->list[j]);
+                pv_fmt_exact(num + 1, sizeof num - 1, v->list[j]);
                 rc |= sum_put(&s, &len, &cap, j ? num : num + 1);
             }
             break;

@@ -1,6 +1,7 @@
 /* Frames in memory: kinds and dtypes, payload allocation, axis metadata and
  * history lines. The wire format lives in frame_io.c. */
 #include "frame.h"
+#include "frame_priv.h"
 
 #include <errno.h>
 #include <math.h>
@@ -106,6 +107,15 @@ static int names_fit(const char *label, const char *unit)
            (!unit || (strlen(unit) < sizeof ax.unit && pv_meta_valid_value(unit)));
 }
 
+/* A setter's failure is remembered in the metadata (see pv_meta). */
+static int axis_fail(pv_frame *f, int i)
+{
+    char key[32];
+    snprintf(key, sizeof key, "axis %d", i);
+    pv_meta_mark_failed(&f->meta, key);
+    return -1;
+}
+
 /* Sets label and unit (NULL or "" omits them). */
 static int axis_names(pv_frame *f, int i, const char *label, const char *unit)
 {
@@ -128,7 +138,7 @@ int pv_frame_set_axis(pv_frame *f, int i, const char *label, size_t n, double o,
 {
     char key[32];
     if (i < 1 || i > PV_MAX_AXES || !isfinite(o) || !isfinite(d) || !names_fit(label, unit))
-        return -1;
+        return axis_fail(f, i);
     axis_clear(f, i);
     axis_key(key, sizeof key, "n", i);
     if (pv_meta_set(&f->meta, key, "%zu", n) != 0)
@@ -160,13 +170,13 @@ int pv_frame_set_axis_coords(pv_frame *f, int i, const char *label, size_t n,
 {
     char key[32];
     if (i < 1 || i > PV_MAX_AXES || n == 0 || !names_fit(label, unit))
-        return -1;
+        return axis_fail(f, i);
     for (size_t j = 0; j < n; j++)
         if (!isfinite(coords[j]))
-            return -1;
+            return axis_fail(f, i);
     char *list = join_doubles(coords, n);
     if (!list)
-        return -1;
+        return axis_fail(f, i);
     axis_clear(f, i);
     int rc = 0;
     axis_key(key, sizeof key, "n", i);
@@ -186,22 +196,25 @@ int pv_frame_set_axis_labels(pv_frame *f, int i, const char *label, size_t n,
 {
     char key[32];
     if (i < 1 || i > PV_MAX_AXES || n == 0 || !names_fit(label, NULL))
-        return -1;
+        return axis_fail(f, i);
     size_t len = 1;
     for (size_t j = 0; j < n; j++) {
         if (!names[j] || !*names[j] || strchr(names[j], ',') || !pv_meta_valid_value(names[j]))
-            return -1;
+            return axis_fail(f, i);
         len += strlen(names[j]) + 1;
     }
     char *list = malloc(len);
     if (!list)
-        return -1;
-    list[0] = '\0';
+        return axis_fail(f, i);
+    size_t at = 0;
     for (size_t j = 0; j < n; j++) {
+        size_t l = strlen(names[j]);
         if (j)
-            strcat(list, ",");
-        strcat(list, names[j]);
+            list[at++] = ',';
+        memcpy(list + at, names[j], l);
+        at += l;
     }
+    list[at] = '\0';
     axis_clear(f, i);
     int rc = 0;
     axis_key(key, sizeof key, "n", i);
@@ -410,20 +423,32 @@ int pv_frame_check_axes(const pv_frame *f, pv_err *err)
     return 0;
 }
 
-/* Appends arg to buf, in single quotes when it holds blanks or quotes. */
+/* Appends arg to buf (room for 4 bytes per byte of arg + 2): in single quotes
+ * when it holds blanks or quotes; control characters become blanks and bytes
+ * that are not UTF-8 become \xNN, so the line is always valid metadata. */
 static size_t put_arg(char *buf, const char *arg)
 {
-    size_t n = 0;
+    size_t n = 0, len = strlen(arg);
     int quote = arg[0] == '\0' || strpbrk(arg, " \t'\"\\$`;&|<>*?()") != NULL;
     if (quote)
         buf[n++] = '\'';
-    for (const char *c = arg; *c; c++) {
-        char ch = (*c == '\n' || *c == '\r' || (unsigned char)*c < 0x20) ? ' ' : *c;
-        if (quote && ch == '\'') {
+    for (size_t i = 0; i < len;) {
+        unsigned char ch = (unsigned char)arg[i];
+        size_t seq = pv_utf8_seq((const unsigned char *)arg + i, len - i);
+        if (ch < 0x20 || ch == 0x7F) {
+            buf[n++] = ' ';
+            i++;
+        } else if (seq == 0) {
+            n += (size_t)sprintf(buf + n, "\\x%02X", ch);
+            i++;
+        } else if (quote && ch == '\'') {
             memcpy(buf + n, "'\\''", 4);
             n += 4;
+            i++;
         } else {
-            buf[n++] = ch;
+            memcpy(buf + n, arg + i, seq);
+            n += seq;
+            i += seq;
         }
     }
     if (quote)
@@ -431,14 +456,17 @@ static size_t put_arg(char *buf, const char *arg)
     return n;
 }
 
-int pv_frame_add_history(pv_frame *f, const char *tool, int argc, char **argv)
+int pv_frame_add_history_resolved(pv_frame *f, const char *tool, int argc, char **argv,
+                                  const char *resolved)
 {
     size_t cap = strlen(tool) + strlen(PV_VERSION) + 2;
     for (int i = 1; i < argc; i++)
         cap += 4 * strlen(argv[i]) + 3;
     char *s = malloc(cap + 1);
-    if (!s)
+    if (!s) {
+        pv_meta_mark_failed(&f->meta, "history");
         return -1;
+    }
     size_t n = (size_t)sprintf(s, "%s %s", tool, PV_VERSION);
     for (int i = 1; i < argc; i++) {
         s[n++] = ' ';
@@ -447,7 +475,55 @@ int pv_frame_add_history(pv_frame *f, const char *tool, int argc, char **argv)
     s[n] = '\0';
     int rc = pv_meta_add(&f->meta, "history", "%s", s);
     free(s);
+    if (resolved) {
+        /* the resolved parameters may hold file names that are not UTF-8 */
+        char *r = malloc(4 * strlen(resolved) + 3);
+        if (!r) {
+            pv_meta_mark_failed(&f->meta, "history.resolved");
+            return -1;
+        }
+        size_t m = 0;
+        for (const char *w = resolved; *w;) {
+            size_t l = strcspn(w, " ");
+            char *word = strndup(w, l);
+            if (!word) {
+                free(r);
+                pv_meta_mark_failed(&f->meta, "history.resolved");
+                return -1;
+            }
+            /* already quoted by pv_args_summary where needed: escape bytes only */
+            for (size_t i = 0; i < l;) {
+                unsigned char ch = (unsigned char)word[i];
+                size_t seq = pv_utf8_seq((const unsigned char *)word + i, l - i);
+                if (ch < 0x20 || ch == 0x7F || seq == 0) {
+                    m += (size_t)sprintf(r + m, "\\x%02X", ch);
+                    i++;
+                } else {
+                    memcpy(r + m, word + i, seq);
+                    m += seq;
+                    i += seq;
+                }
+            }
+            free(word);
+            w += l;
+            if (*w == ' ')
+                r[m++] = *w++;
+        }
+        r[m] = '\0';
+        rc |= pv_meta_add(&f->meta, "history.resolved", "%s %s", tool, r);
+        free(r);
+    }
     return rc;
+}
+
+int pv_frame_add_history(pv_frame *f, const char *tool, int argc, char **argv)
+{
+    return pv_frame_add_history_resolved(f, tool, argc, argv, NULL);
+}
+
+int pv_meta_is_history_key(const char *key)
+{
+    return strcmp(key, "history") == 0 || strcmp(key, "history.resolved") == 0;
 }
 
 int pv_frame_expect_kind(const pv_frame *f, pv_kind kind, const char *tool, pv_err *err)

@@ -37,6 +37,9 @@
 #define PV_META_MAX_BYTES (1u << 20)                  /* 1 MiB of metadata text */
 #define PV_PAYLOAD_MAX_BYTES ((uint64_t)1 << 31)      /* 2 GiB decoded payload */
 #define PV_MAX_AXES 8
+/* Metadata key that allows non-finite payload values; its value says what they mean
+ * (e.g. "NaN: quantity does not apply to this component"). */
+#define PV_META_NONFINITE "payload.nonfinite"
 
 typedef enum {
     PV_KIND_TABLE = 1,    /* generic numbers (tests, pvstat tables) */
@@ -57,10 +60,16 @@ typedef struct {
     char *val;
 } pv_kv;
 
-/* Ordered key=value list. Keys are [A-Za-z0-9_.:-]+, values contain no newline. */
+/* Ordered key=value list. Keys are [A-Za-z0-9_.:-]+, values contain no newline.
+ * A setter that fails (invalid key or value, out of memory) marks the list:
+ * failed stays set and failed_key names the first key that could not be set,
+ * so that pv_write refuses a frame whose metadata is incomplete even where the
+ * caller did not check the setter's return value. */
 typedef struct {
     pv_kv *kv;
     size_t n, cap;
+    int failed;
+    char failed_key[48];
 } pv_meta;
 
 typedef struct {
@@ -124,8 +133,16 @@ double pv_axis_coord(const pv_axis *ax, size_t j);
 int pv_axis_find_label(const pv_axis *ax, const char *name); /* index or -1 */
 /* Checks that the axes are consistent with count (product of n equals count). */
 int pv_frame_check_axes(const pv_frame *f, pv_err *err);
-/* Appends "history=<tool> <version> <args...>" (args quoted if they contain spaces). */
+/* Appends "history=<tool> <version> <args...>" (args quoted if they contain
+ * spaces; bytes that are not UTF-8 written as \xNN), and, if resolved is not
+ * NULL, "history.resolved=<tool> <resolved>" (every parameter as the tool used it). */
 int pv_frame_add_history(pv_frame *f, const char *tool, int argc, char **argv);
+int pv_frame_add_history_resolved(pv_frame *f, const char *tool, int argc, char **argv,
+                                  const char *resolved);
+/* 1 for the keys that repeat, one entry per tool: history, history.resolved. */
+int pv_meta_is_history_key(const char *key);
+/* Marks the metadata as failed (see pv_meta) for key. */
+void pv_meta_mark_failed(pv_meta *m, const char *key);
 /* True for a metadata key that belongs to axis i's description (n1, o1, ...). */
 int pv_meta_is_axis_key(const char *key);
 /* Fails with a message naming the expected and the actual kind. */
@@ -148,7 +165,10 @@ void pv_reader_free(pv_reader *r);
 
 /* level: 0 = store, 1..9 = deflate level. */
 pv_writer *pv_writer_new(FILE *fp, const char *name, int level);
-/* Writes one frame; an EPIPE from the reader downstream gives cls PV_ERR_EPIPE. */
+/* Writes one frame; an EPIPE from the reader downstream gives cls PV_ERR_EPIPE.
+ * Refuses (writing nothing) a frame whose metadata setters failed, and a
+ * payload with a NaN or an infinity unless the frame's metadata key
+ * PV_META_NONFINITE says what such values mean there. */
 int pv_write(pv_writer *w, const pv_frame *f, pv_err *err);
 /* Flushes and checks for deferred write errors; frees w. */
 int pv_writer_close(pv_writer *w, pv_err *err);

@@ -8,6 +8,7 @@
 
 #include <errno.h>
 #include <limits.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -385,6 +386,7 @@ struct pv_writer {
     char *name;
     int level;
     int failed; /* errno of the first write error, or 0 */
+    uint64_t frames; /* frames written, for messages */
 };
 
 pv_writer *pv_writer_new(FILE *fp, const char *name, int level)
@@ -433,6 +435,21 @@ int pv_write(pv_writer *w, const pv_frame *f, pv_err *err)
     if (f->count > PV_PAYLOAD_MAX_BYTES / es || (f->count && !f->data))
         return pv_fail(err, PV_ERR_RUNTIME, "cannot write a payload of %llu elements",
                        (unsigned long long)f->count);
+    if (f->meta.failed)
+        return pv_fail(err, PV_ERR_RUNTIME,
+                       "%s frame %llu not written: its metadata is incomplete (setting '%s' failed: "
+                       "invalid value or out of memory)", w->name, (unsigned long long)w->frames,
+                       f->meta.failed_key);
+    if (!pv_meta_get(&f->meta, PV_META_NONFINITE)) {
+        size_t nd = (size_t)f->count * (es / 8);
+        const double *d = f->data;
+        for (size_t j = 0; j < nd; j++)
+            if (!isfinite(d[j]))
+                return pv_fail(err, PV_ERR_RUNTIME,
+                               "%s frame %llu not written: payload element %zu is %s (a numerical "
+                               "failure upstream of this write)", w->name, (unsigned long long)w->frames,
+                               j / (es / 8), isnan(d[j]) ? "NaN" : "infinite");
+    }
     size_t raw = (size_t)f->count * es;
     char *meta;
     size_t meta_len;
@@ -495,6 +512,8 @@ int pv_write(pv_writer *w, const pv_frame *f, pv_err *err)
         if (fflush(w->fp) != 0)
             rc = write_error(w, errno, err);
     }
+    if (rc == 0)
+        w->frames++;
     return rc;
 }
 

@@ -25,7 +25,7 @@ int pv_meta_valid_key(const char *key)
 
 /* Length of the valid UTF-8 sequence at s (at most n bytes), 0 if invalid.
  * Overlong forms, surrogates and code points above U+10FFFF are invalid. */
-static size_t utf8_seq(const unsigned char *s, size_t n)
+size_t pv_utf8_seq(const unsigned char *s, size_t n)
 {
     unsigned c = s[0];
     size_t len;
@@ -66,7 +66,7 @@ int pv_meta_value_ok_n(const char *val, size_t n)
             return 0;
         if (s[i] == 0x7F)
             return 0;
-        size_t len = utf8_seq(s + i, n - i);
+        size_t len = pv_utf8_seq(s + i, n - i);
         if (!len)
             return 0;
         i += len;
@@ -109,11 +109,20 @@ static int meta_append(pv_meta *m, char *key, char *val)
     return 0;
 }
 
+void pv_meta_mark_failed(pv_meta *m, const char *key)
+{
+    if (m->failed)
+        return;
+    m->failed = 1;
+    snprintf(m->failed_key, sizeof m->failed_key, "%s", key ? key : "?");
+}
+
 /* Takes ownership of val; replace: overwrite the first entry with that key. */
 static int meta_put(pv_meta *m, const char *key, char *val, int replace)
 {
     if (!val || !pv_meta_valid_key(key) || !pv_meta_valid_value(val)) {
         free(val);
+        pv_meta_mark_failed(m, key);
         return -1;
     }
     if (replace) {
@@ -129,6 +138,7 @@ static int meta_put(pv_meta *m, const char *key, char *val, int replace)
     if (!k || meta_append(m, k, val) != 0) {
         free(k);
         free(val);
+        pv_meta_mark_failed(m, key);
         return -1;
     }
     return 0;
@@ -190,6 +200,8 @@ int pv_meta_get_long(const pv_meta *m, const char *key, long *out)
 
 int pv_meta_copy(pv_meta *dst, const pv_meta *src)
 {
+    if (src->failed)
+        pv_meta_mark_failed(dst, src->failed_key);
     for (size_t i = 0; i < src->n; i++)
         if (pv_meta_add(dst, src->kv[i].key, "%s", src->kv[i].val) != 0)
             return -1;
@@ -222,6 +234,8 @@ void pv_meta_free(pv_meta *m)
     free(m->kv);
     m->kv = NULL;
     m->n = m->cap = 0;
+    m->failed = 0;
+    m->failed_key[0] = '\0';
 }
 
 /* ---- wire form ---- */

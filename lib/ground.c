@@ -2,14 +2,22 @@
 
 #include <math.h>
 
+#include "limits.h"
+
 int pv_qgrid_default(double V, double T, double fmax, pv_qgrid *g, pv_err *err)
 {
     if (!(V > 0) || !(T > 0) || !(fmax > 0))
         return pv_fail(err, PV_ERR_USAGE, "q grid needs speed, window and fmax > 0");
     g->dq = 2.0 * M_PI / (V * T);
     double qmax = 2.0 * M_PI * fmax / V;
+    /* the count is derived from user numbers: bound it before looping */
+    double need = 2.0 * qmax / g->dq;
+    if (!(need <= (double)PV_NQ_MAX))
+        return pv_fail(err, PV_ERR_USAGE,
+                       "window=%g s and fmax=%g Hz at %g m/s need %.3g q samples, more than the %ld "
+                       "allowed: shorten window or lower fmax", T, fmax, V, need, (long)PV_NQ_MAX);
     size_t n = 16;
-    while (n * g->dq < 2.0 * qmax && n < ((size_t)1 << 24)) n *= 2;
+    while ((double)n < need) n *= 2;
     g->nq = n;
     return 0;
 }

@@ -2,6 +2,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 int pv_fail(pv_err *err, pv_errclass cls, const char *fmt, ...)
 {
@@ -23,5 +24,14 @@ int pv_exit_code(const pv_err *err)
     case PV_ERR_NONE:
     case PV_ERR_EPIPE: return PV_EXIT_OK;
     default: return PV_EXIT_RUNTIME;
+    }
+}
+
+void pv_fmt_exact(char *buf, size_t len, double v)
+{
+    for (int prec = 6; prec <= 17; prec++) {
+        snprintf(buf, len, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            return;
     }
 }

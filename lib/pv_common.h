@@ -41,4 +41,9 @@ int pv_fail(pv_err *err, pv_errclass cls, const char *fmt, ...)
 /* Exit code that matches an error class. */
 int pv_exit_code(const pv_err *err);
 
+/* The shortest %g form of v that reads back to the same double (into buf of
+ * at least 32 bytes). Names and lists made from numbers use it, so that two
+ * different numbers never print alike. */
+void pv_fmt_exact(char *buf, size_t len, double v);
+
 #endif

@@ -4,6 +4,7 @@
 #include "tool.h"
 
 #include <errno.h>
+#include <stdint.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -57,8 +58,53 @@ _Noreturn void pv_tool_write_error(const pv_tool *t, int errnum, const char *str
                  strerror(errnum ? errnum : EIO));
 }
 
+/* The process's command line, kept for the history lines of its frames. */
+static struct {
+    int argc;
+    char **argv;
+    const pv_args *args;
+} cmdline;
+
+void pv_tool_history(const pv_tool *t, pv_frame *f)
+{
+    const char *resolved = cmdline.args ? pv_args_summary(cmdline.args) : NULL;
+    if (cmdline.args && !resolved)
+        pv_meta_mark_failed(&f->meta, "history.resolved");
+    pv_frame_add_history_resolved(f, t->name, cmdline.argc, cmdline.argv, resolved);
+}
+
+void *pv_tool_alloc(const pv_tool *t, size_t n, size_t size)
+{
+    if (size && n > SIZE_MAX / size)
+        pv_tool_fail(t, PV_ERR_RUNTIME, "out of memory: %zu x %zu bytes do not fit in memory", n, size);
+    void *p = calloc(n ? n : 1, size ? size : 1);
+    if (!p)
+        pv_tool_fail(t, PV_ERR_RUNTIME, "out of memory for %zu bytes", n * size);
+    return p;
+}
+
+void *pv_tool_realloc(const pv_tool *t, void *p, size_t n, size_t size)
+{
+    if (size && n > SIZE_MAX / size)
+        pv_tool_fail(t, PV_ERR_RUNTIME, "out of memory: %zu x %zu bytes do not fit in memory", n, size);
+    void *q = realloc(p, n * size > 0 ? n * size : 1);
+    if (!q)
+        pv_tool_fail(t, PV_ERR_RUNTIME, "out of memory for %zu bytes", n * size);
+    return q;
+}
+
+char *pv_tool_strdup(const pv_tool *t, const char *s)
+{
+    char *d = strdup(s);
+    if (!d)
+        pv_tool_fail(t, PV_ERR_RUNTIME, "out of memory");
+    return d;
+}
+
 pv_args *pv_tool_start(const pv_tool *t, int argc, char **argv)
 {
+    cmdline.argc = argc;
+    cmdline.argv = argv;
     signal(SIGPIPE, SIG_DFL);
     /* The tools parallelise over q themselves; OpenBLAS's own threads only
      * contend with them (a 192x192 zgetrf spent most of its time syncing). */
@@ -90,6 +136,7 @@ pv_args *pv_tool_start(const pv_tool *t, int argc, char **argv)
         pv_args_free(a);
         exit(PV_EXIT_USAGE);
     }
+    cmdline.args = a;
     return a;
 }
 

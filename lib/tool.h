@@ -24,6 +24,17 @@ _Noreturn void pv_tool_fail(const pv_tool *t, pv_errclass cls, const char *fmt, 
 #endif
     ;
 
+/* Appends the history lines of this run to f: the command line as typed and
+ * every parameter as resolved (defaults included, SI units). A failure marks
+ * the metadata, so that pv_write refuses the frame. */
+void pv_tool_history(const pv_tool *t, pv_frame *f);
+
+/* Allocations that cannot fail quietly: zeroed n x size bytes (overflow
+ * checked), or a one-line "out of memory" and exit 1. */
+void *pv_tool_alloc(const pv_tool *t, size_t n, size_t size);
+void *pv_tool_realloc(const pv_tool *t, void *p, size_t n, size_t size);
+char *pv_tool_strdup(const pv_tool *t, const char *s);
+
 /* Opens the input stream: the positional file if given, else stdin. */
 FILE *pv_tool_open_input(const pv_tool *t, const pv_args *a, const char **name);
 /* Opens one input path ("-" or NULL: stdin); dies with a message on failure. */

@@ -11,9 +11,10 @@
 #include <string.h>
 
 #include "cli.h"
+#include "frame.h"
+#include "limits.h"
 
 #define TRAIN_FILE_MAX ((size_t)1 << 20)
-#define TRAIN_AXLES_MAX 100000
 
 void pv_train_free(pv_train *t)
 {
@@ -24,8 +25,8 @@ void pv_train_free(pv_train *t)
 
 int pv_train_push(pv_train *t, double pos, double load, pv_err *err)
 {
-    if (t->n >= TRAIN_AXLES_MAX)
-        return pv_fail(err, PV_ERR_USAGE, "%s: more than %d axles", t->source, TRAIN_AXLES_MAX);
+    if (t->n >= PV_TRAIN_AXLES_MAX)
+        return pv_fail(err, PV_ERR_USAGE, "%s: more than %d axles", t->source, PV_TRAIN_AXLES_MAX);
     if ((t->n & (t->n - 1)) == 0) { /* grow at powers of two */
         size_t cap = t->n ? 2 * t->n : 8;
         pv_axle *a = realloc(t->ax, cap * sizeof *a);
@@ -46,9 +47,12 @@ int pv_train_check(const pv_train *t, pv_err *err)
         const pv_axle *a = &t->ax[k];
         if (!isfinite(a->pos) || !isfinite(a->load))
             return pv_fail(err, PV_ERR_USAGE, "%s: axle %zu is not finite", w, k + 1);
-        if (!(a->load > 0))
-            return pv_fail(err, PV_ERR_USAGE, "%s: axle %zu has load %g N (must be > 0)", w,
-                           k + 1, a->load);
+        if (!(a->load > 0) || a->load > PV_AXLE_LOAD_MAX)
+            return pv_fail(err, PV_ERR_USAGE, "%s: axle %zu has load %g N (must be > 0 and <= %g N)",
+                           w, k + 1, a->load, PV_AXLE_LOAD_MAX);
+        if (a->pos > PV_TRAIN_LENGTH_MAX)
+            return pv_fail(err, PV_ERR_USAGE, "%s: axle %zu at %g m: a train is at most %g m long", w,
+                           k + 1, a->pos, PV_TRAIN_LENGTH_MAX);
         if (k == 0 && a->pos != 0)
             return pv_fail(err, PV_ERR_USAGE, "%s: the first axle is at %g m, not 0", w, a->pos);
         if (k > 0 && !(a->pos > t->ax[k - 1].pos))
@@ -158,6 +162,8 @@ static int parse_load(const where *w, const char *text, double unit, double *out
             return bad(w, "axle load '%s' has no unit: write it as 152kN or 152000N, or add a "
                           "line 'units kN'", text);
         *out = v * unit;
+        if (!isfinite(*out))
+            return bad(w, "axle load '%s' is out of range", text);
         return 0;
     }
     pv_err e = {0};
@@ -187,22 +193,30 @@ int pv_train_parse(const char *text, const char *fname, pv_train *t, pv_err *err
         if (hash)
             *hash = '\0';
         char *wd[8];
+        char *lead = ln + strspn(ln, " \t\r");
+        if (strncmp(lead, "name", 4) == 0 && (lead[4] == '\0' || strchr(" \t\r", lead[4]))) {
+            /* the name is the rest of the line, words joined by one blank */
+            int nn = split(lead + 4, wd, 8), i;
+            size_t l = 0;
+            t->name[0] = '\0';
+            for (i = 0; nn <= 8 && i < nn; i++) {
+                if (l + strlen(wd[i]) + 2 > sizeof t->name)
+                    break;
+                l += (size_t)snprintf(t->name + l, sizeof t->name - l, "%s%s", i ? " " : "", wd[i]);
+            }
+            if (nn == 0)
+                rc = bad(&w, "'name' needs a value");
+            else if (nn > 8 || i < nn)
+                rc = bad(&w, "the name is longer than %zu bytes or 8 words", sizeof t->name - 1);
+            else if (!pv_meta_valid_value(t->name))
+                rc = bad(&w, "the name is not valid UTF-8 text");
+            if (rc)
+                break;
+            continue;
+        }
         int nw = split(ln, wd, 6);
         if (nw == 0)
             continue;
-        if (strcmp(wd[0], "name") == 0) {
-            if (nw < 2) {
-                rc = bad(&w, "'name' needs a value");
-                break;
-            }
-            /* the name is the rest of the line, words joined by one blank */
-            t->name[0] = '\0';
-            for (int i = 1; i < nw; i++) {
-                size_t l = strlen(t->name);
-                snprintf(t->name + l, sizeof t->name - l, "%s%s", i > 1 ? " " : "", wd[i]);
-            }
-            continue;
-        }
         if (strcmp(wd[0], "units") == 0) {
             if (nw != 2 || (strcmp(wd[1], "N") != 0 && strcmp(wd[1], "kN") != 0 &&
                             strcmp(wd[1], "MN") != 0)) {
@@ -223,6 +237,11 @@ int pv_train_parse(const char *text, const char *fname, pv_train *t, pv_err *err
             break;
         }
         char lt[96];
+        if (strlen(wd[1]) + (nw == 3 ? strlen(wd[2]) : 0) >= sizeof lt) {
+            rc = bad(&w, "axle load '%s%s' is too long for a number with a unit", wd[1],
+                     nw == 3 ? wd[2] : "");
+            break;
+        }
         snprintf(lt, sizeof lt, "%s%s", wd[1], nw == 3 ? wd[2] : "");
         pv_err e = {0};
         if (pv_parse_quantity(wd[0], PV_U_LENGTH, &pos, &e) != 0) {
@@ -280,6 +299,8 @@ int pv_train_parse(const char *text, const char *fname, pv_train *t, pv_err *err
         rc = pv_fail(err, PV_ERR_USAGE, "%s: no axles (an empty train)", fname);
     if (rc == 0 && !t->name[0])
         snprintf(t->name, sizeof t->name, "%s", fname);
+    if (rc == 0)
+        rc = pv_train_check(t, err);
     if (rc)
         pv_train_free(t);
     return rc;

@@ -124,7 +124,11 @@ int pv_parse_quantity(const char *text, pv_unit u, double *out, pv_err *err)
     }
     for (int i = 0; i < 8 && d->alts[i].suffix; i++) {
         if (strcmp(sfx, d->alts[i].suffix) == 0) {
-            *out = v * d->alts[i].factor;
+            double si = v * d->alts[i].factor;
+            if (!isfinite(si) || (si == 0 && v != 0))
+                return pv_fail(err, PV_ERR_USAGE, "'%s' is out of the range of a double in SI (%s)",
+                               text, pv_unit_si(u));
+            *out = si;
             return 0;
         }
     }

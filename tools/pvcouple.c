@@ -7,6 +7,7 @@
 
 #include "casemeta.h"
 #include "couple.h"
+#include "qstream.h"
 #include "tool.h"
 
 static const pv_param params[] = {
@@ -85,13 +86,13 @@ static int read_pair(pv_reader *r, pv_frame *fc, pv_frame *fr, pv_err *err)
 
 static void copy_case_meta(pv_meta *dst, const pv_meta *src)
 {
-    static const char *const skip[] = {"part", "units", "quadrature.nodes"};
+    static const char *const skip[] = {"part", "units", "quadrature.nodes", PV_META_CASE_ID};
     for (size_t i = 0; i < src->n; i++) {
         const char *k = src->kv[i].key;
         int drop = pv_meta_is_axis_key(k);
         for (size_t s = 0; s < sizeof skip / sizeof skip[0]; s++) drop |= strcmp(k, skip[s]) == 0;
         if (drop) continue;
-        if (strcmp(k, "history") == 0) pv_meta_add(dst, k, "%s", src->kv[i].val);
+        if (pv_meta_is_history_key(k)) pv_meta_add(dst, k, "%s", src->kv[i].val);
         else pv_meta_set(dst, k, "%s", src->kv[i].val);
     }
 }
@@ -103,7 +104,10 @@ int main(int argc, char **argv)
     const char *inname;
     FILE *in = pv_tool_open_input(&tool, a, &inname);
     pv_reader *rd = pv_reader_new(in, inname);
+    if (!rd) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
     pv_writer *wr = NULL;
+    pv_qtrack track;
+    pv_qtrack_init(&track, inname);
 
     pv_embankment E;
     memset(&E, 0, sizeof E);
@@ -137,9 +141,15 @@ int main(int argc, char **argv)
     pv_receiver *rc0 = NULL;
     int Mk = 0, first = 1, warned = 0;
     size_t nr = 0, nh = 0, n3 = 0;
-    double complex *ut = NULL, *ub = NULL, *Tg = NULL;
+    double complex *ut = NULL, *ub = NULL, *Tg = NULL, *T = NULL;
     int got;
     while ((got = read_pair(rd, &fc, &fr, &err)) == 1) {
+        char what[300];
+        snprintf(what, sizeof what, "%s frame %llu", inname, (unsigned long long)pv_reader_frames(rd) - 2);
+        if (pv_qtrack_add(&track, &fc.meta, what, NULL, &err)) pv_tool_die(&tool, &err);
+        if (pv_case_fingerprint(&fr.meta) != pv_case_fingerprint(&fc.meta))
+            pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: the receivers frame after it describes another case",
+                         what);
         pv_ground_case gc;
         pv_receiver *rcs;
         if (pv_meta_get_case(&fc.meta, &gc, &rcs, &err)) pv_tool_die(&tool, &err);
@@ -159,12 +169,13 @@ int main(int argc, char **argv)
                 pv_tool_fail(&tool, PV_ERR_USAGE, "modes=%d exceeds the kernel stream's %d modes", E.M, Mk);
             if (pv_embankment_check(&E, &err)) pv_tool_die(&tool, &err);
             n3 = 3 * (size_t)E.M;
-            ut = malloc(n3 * sizeof *ut);
-            ub = malloc(n3 * sizeof *ub);
-            Tg = calloc(3 * (size_t)Mk, sizeof *Tg);
-            if (!ut || !ub || !Tg) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+            ut = pv_tool_alloc(&tool, n3, sizeof *ut);
+            ub = pv_tool_alloc(&tool, n3, sizeof *ub);
+            Tg = pv_tool_alloc(&tool, 3 * (size_t)Mk, sizeof *Tg);
+            T = pv_tool_alloc(&tool, 3 * (size_t)Mk, sizeof *T);
             pv_tool_refuse_terminal_output(&tool);
             wr = pv_writer_new(stdout, "<stdout>", 0);
+            if (!wr) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
             first = 0;
         } else {
             free(rcs);
@@ -195,7 +206,7 @@ int main(int argc, char **argv)
             pv_couple_out co = {.u_top = ut, .u_bot = ub, .Tg = Tg};
             if (pv_couple_solve(&E, q, w, C + h * Nk * Nk, Mk, &co, &err)) pv_tool_die(&tool, &err);
             /* co.Tg uses the M-mode layout; spread into the kernel's Mk layout */
-            double complex *T = calloc(Nk, sizeof *T);
+            memset(T, 0, Nk * sizeof *T);
             for (int c = 0; c < 3; c++)
                 for (int m = 0; m < E.M; m++) T[(size_t)c * Mk + m] = Tg[(size_t)c * E.M + m];
             if (co.rcond < rwarn && !warned) {
@@ -210,7 +221,6 @@ int main(int argc, char **argv)
                     for (size_t j = 0; j < Nk; j++) v += Rr[j] * T[j];
                     out[(h * nrec + r) * 4 + i] = v;
                 }
-            free(T);
             /* rail: its vertical displacement (the mean of w_top, or of the plate for
              * sleeper=mortar, over its strip); top: the centre line y = 0 */
             out[(h * nrec + nr) * 4 + 2] = co.w_rail;
@@ -222,7 +232,7 @@ int main(int argc, char **argv)
         copy_case_meta(&fo.meta, &fc.meta);
         /* the rail head (its strip centre) and the embankment top, z = -d */
         {
-            double *ys = malloc(nrec * sizeof *ys), *zs = malloc(nrec * sizeof *zs);
+            double *ys = pv_tool_alloc(&tool, nrec, sizeof *ys), *zs = pv_tool_alloc(&tool, nrec, sizeof *zs);
             for (size_t r = 0; r < nr; r++) {
                 ys[r] = rc0[r].y;
                 zs[r] = rc0[r].z;
@@ -237,11 +247,12 @@ int main(int argc, char **argv)
         }
         static const char *const comp4[4] = {"ux", "uy", "uz", "pf"};
         pv_frame_set_axis_labels(&fo, 1, "component", 4, comp4);
-        char **names = malloc(nrec * sizeof *names), *buf = malloc(nrec * 48);
+        char **names = pv_tool_alloc(&tool, nrec, sizeof *names);
+        char *buf = pv_tool_alloc(&tool, nrec, PV_RECEIVER_NAME_MAX);
         for (size_t r = 0; r < nrec; r++) {
-            names[r] = buf + 48 * r;
-            if (r < nr) snprintf(names[r], 48, "y%g:z%g", rc0[r].y, rc0[r].z);
-            else snprintf(names[r], 48, "%s", r == nr ? "rail" : "top");
+            names[r] = buf + PV_RECEIVER_NAME_MAX * r;
+            if (r < nr) pv_receiver_name(names[r], rc0[r].y, rc0[r].z);
+            else snprintf(names[r], PV_RECEIVER_NAME_MAX, "%s", r == nr ? "rail" : "top");
         }
         pv_frame_set_axis_labels(&fo, 2, "receiver", nrec, (const char *const *)names);
         free(names);
@@ -269,7 +280,8 @@ int main(int argc, char **argv)
             pv_meta_set(&fo.meta, "track.mortar_tail", "%s", (const char *[]){"ground", "none", "rigid"}[E.track.tail]);
         }
         pv_meta_set(&fo.meta, "units", "m per N of axle load (pf: Pa per N)");
-        pv_frame_add_history(&fo, tool.name, argc, argv);
+        pv_tool_history(&tool, &fo);
+        pv_case_stamp(&fo.meta);
         if (pv_write(wr, &fo, &err)) pv_tool_die(&tool, &err);
         pv_frame_free(&fo);
         pv_frame_free(&fc);
@@ -277,10 +289,13 @@ int main(int argc, char **argv)
     }
     if (got < 0) pv_tool_die(&tool, &err);
     if (first) pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no ground frames in the stream", inname);
+    if (pv_qtrack_finish(&track, 0, &err)) pv_tool_die(&tool, &err);
+    pv_qtrack_free(&track);
     if (pv_writer_close(wr, &err)) pv_tool_die(&tool, &err);
     free(ut);
     free(ub);
     free(Tg);
+    free(T);
     free(rc0);
     pv_reader_free(rd);
     pv_args_free(a);

@@ -62,13 +62,21 @@ static void set_axis(pv_frame *f, const pv_args *a, int i, size_t n)
     size_t nc = pv_get_list(a, key, &coords);
     int rc;
     if (labels) {
-        char *copy = strdup(labels), *names[1024];
-        size_t k = 0;
-        for (char *tok = strtok(copy, ","); tok && k < 1024; tok = strtok(NULL, ","))
-            names[k++] = tok;
+        /* split at every comma: an empty name is refused below, not skipped */
+        size_t k = 1;
+        for (const char *c = labels; *c; c++)
+            k += *c == ',';
         if (k != n)
             pv_tool_fail(&tool, PV_ERR_USAGE, "labels%d has %zu names but n%d=%zu", i, k, i, n);
+        char *copy = pv_tool_strdup(&tool, labels), **names = pv_tool_alloc(&tool, k, sizeof *names);
+        names[0] = copy;
+        for (size_t j = 1, c = 0; copy[c]; c++)
+            if (copy[c] == ',') {
+                copy[c] = '\0';
+                names[j++] = copy + c + 1;
+            }
         rc = pv_frame_set_axis_labels(f, i, label, n, (const char *const *)names);
+        free(names);
         free(copy);
     } else if (nc) {
         if (nc != n)
@@ -133,6 +141,8 @@ int main(int argc, char **argv)
         pv_tool_fail(&tool, PV_ERR_USAGE, "n1*n2*n3 = %llu elements exceed the frame limit",
                      (unsigned long long)count);
     pv_writer *w = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
+    if (!w)
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
     pv_err err = {0, ""};
     long nframes = pv_get_int(a, "nframes");
     for (long k = 0; k < nframes; k++) {
@@ -144,7 +154,9 @@ int main(int argc, char **argv)
             set_axis(&f, a, i, n[i - 1]);
         fill(&f, pv_get_choice(a, "func"), (uint64_t)k, n[0]);
         pv_meta_set(&f.meta, "frame", "%ld", k);
-        pv_frame_add_history(&f, tool.name, argc, argv);
+        if (pv_get_choice(a, "func") == 3)
+            pv_meta_set(&f.meta, PV_META_NONFINITE, "test data: a NaN and an Inf on purpose");
+        pv_tool_history(&tool, &f);
         if (pv_write(w, &f, &err) != 0)
             pv_tool_die(&tool, &err);
         pv_frame_free(&f);

@@ -7,6 +7,8 @@
 
 #include "casemeta.h"
 #include "chainframe.h"
+#include "limits.h"
+#include "qstream.h"
 #include "timeseries.h"
 #include "vibmeasure.h"
 #include "tool.h"
@@ -70,12 +72,19 @@ static void fail_at(const char *name, long frame, const char *fmt, const char *d
     pv_tool_fail(&tool, PV_ERR_FORMAT, "%s frame %ld: %s%s", name, frame, fmt, detail ? detail : "");
 }
 
-static void collect(FILE *fp, const char *name, collected *c)
+static size_t parse_components(const char *text, const pv_axis *comp, outcomp *oc);
+
+/* Reads the whole stream into c. The parameters that depend on the stream
+ * (components=, harmonic=) are checked on its first frame, before the rest is read. */
+static void collect(FILE *fp, const char *name, const pv_args *a, collected *c, outcomp *oc,
+                    size_t *noc)
 {
     pv_err err = {0};
     pv_reader *rd = pv_reader_new(fp, name);
     if (!rd)
         pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    pv_qtrack track;
+    pv_qtrack_init(&track, name);
     pv_frame f;
     long k = 0;
     size_t got = 0;
@@ -92,10 +101,9 @@ static void collect(FILE *fp, const char *name, collected *c)
             pv_tool_die(&tool, &err);
         long qi, qc;
         double q, V, dq = 0;
-        if (pv_meta_get_long(&f.meta, "q.count", &qc) || qc < 1 || qc > (1L << 26))
-            fail_at(name, k, "bad or missing 'q.count'", NULL);
-        if (pv_meta_get_long(&f.meta, "q.index", &qi) || qi < 0 || qi >= qc)
-            fail_at(name, k, "bad or missing 'q.index'", NULL);
+        if (pv_qtrack_add(&track, &f.meta, what, &qi, &err))
+            pv_tool_die(&tool, &err);
+        qc = track.count;
         if (pv_meta_get_double(&f.meta, "q", &q) || pv_meta_get_double(&f.meta, "load.speed", &V))
             fail_at(name, k, "lacks 'q' or 'load.speed'", NULL);
         pv_meta_get_double(&f.meta, "q.dq", &dq);
@@ -119,12 +127,14 @@ static void collect(FILE *fp, const char *name, collected *c)
             if ((double)c->per * (double)c->nq * 16 > 8e9)
                 pv_tool_fail(&tool, PV_ERR_RUNTIME, "%s: %zu q x %zu values do not fit in memory", name,
                              c->nq, c->per);
-            c->q = malloc(c->nq * sizeof *c->q);
-            c->seen = calloc(c->nq, 1);
-            c->L = malloc(c->nq * c->per * sizeof *c->L);
-            if (!c->q || !c->seen || !c->L)
-                pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory for %zu q frames", c->nq);
             c->comp = ca.ax[0];
+            *noc = parse_components(pv_get_string(a, "components"), &c->comp, oc);
+            int hsel = (int)pv_get_int(a, "harmonic");
+            if (hsel >= (int)c->nk)
+                pv_tool_fail(&tool, PV_ERR_USAGE, "harmonic=%d: the stream has %zu harmonics (0 .. %zu)",
+                             hsel, c->nk, c->nk - 1);
+            c->q = pv_tool_alloc(&tool, c->nq, sizeof *c->q);
+            c->L = pv_tool_alloc(&tool, c->nq * c->per, sizeof *c->L);
             c->recv = ca.ax[1];
             c->hyd = ca.ax[2];
             memset(ca.ax, 0, 3 * sizeof ca.ax[0]);
@@ -150,12 +160,6 @@ static void collect(FILE *fp, const char *name, collected *c)
             pv_chain_axes_free(&ca);
         }
         free(om);
-        if (c->seen[qi]) {
-            char d[64];
-            snprintf(d, sizeof d, "%ld", qi);
-            fail_at(name, k, "duplicate q.index ", d);
-        }
-        c->seen[qi] = 1;
         c->q[qi] = q;
         if (k > 0) {
             memcpy(c->L + (size_t)qi * c->per, f.data, c->per * sizeof *c->L);
@@ -169,11 +173,10 @@ static void collect(FILE *fp, const char *name, collected *c)
     pv_reader_free(rd);
     if (k == 0)
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no frames (an empty stream)", name);
-    for (size_t n = 0; n < c->nq; n++)
-        if (!c->seen[n])
-            pv_tool_fail(&tool, PV_ERR_FORMAT,
-                         "%s: q.index %zu is missing (%zu of q.count = %zu frames present)", name, n,
-                         got, c->nq);
+    if (pv_qtrack_finish(&track, 1, &err))
+        pv_tool_die(&tool, &err);
+    pv_qtrack_free(&track);
+    (void)got;
     /* a uniform grid: q_n = q_0 + n dq */
     double dq = c->nq > 1 ? (c->q[c->nq - 1] - c->q[0]) / (double)(c->nq - 1) : c->dq;
     if (!(dq > 0))
@@ -236,12 +239,15 @@ static size_t parse_components(const char *text, const pv_axis *comp, outcomp *o
 
 static void put_meta(pv_frame *out, const collected *c, int argc, char **argv)
 {
-    static const char *const drop[] = {"q", "omega", "q.index", "units", "part", NULL};
+    static const char *const drop[] = {"q", "omega", "q.index", "q.shard", "units", "part", NULL};
     if (pv_meta_copy_case(&out->meta, &c->first.meta, drop, 1))
         pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
     pv_meta_set(&out->meta, "ifft.dq", "%.17g", c->dq);
     pv_meta_set(&out->meta, "ifft.q0", "%.17g", c->q[0]);
-    pv_frame_add_history(out, tool.name, argc, argv);
+    pv_tool_history(&tool, out);
+    pv_case_stamp(&out->meta);
+    (void)argc;
+    (void)argv;
 }
 
 static void set_common_axes(pv_frame *f, const collected *c, const outcomp *oc, size_t noc)
@@ -309,10 +315,8 @@ static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
     if (!p)
         pv_tool_die(&tool, &err);
     size_t N = pv_ifft_len(p);
-    double complex *c0 = malloc(N * sizeof *c0), *ch = malloc(N * sizeof *ch),
-                   *tmp = malloc(N * sizeof *tmp);
-    if (!c0 || !ch || !tmp)
-        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    double complex *c0 = pv_tool_alloc(&tool, N, sizeof *c0), *ch = pv_tool_alloc(&tool, N, sizeof *ch),
+                   *tmp = pv_tool_alloc(&tool, N, sizeof *tmp);
     if (pv_frame_init(out, PV_KIND_HISTORY, PV_F64, N * noc * c->nr * c->nh, &err))
         pv_tool_die(&tool, &err);
     double *u = out->data;
@@ -382,13 +386,17 @@ static void spectrum(const collected *c, const outcomp *oc, size_t noc, int hsel
     double df = c->dq * c->V / (2 * M_PI);
     size_t k0 = hsel >= 0 ? (size_t)hsel : 0;
     double fbase = (c->omega[k0] + c->q[0] * c->V) / (2 * M_PI);
-    long lo = 0, hi = (long)c->nq - 1, *off = calloc(c->nk, sizeof *off);
-    if (!off)
-        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    long lo = 0, hi = (long)c->nq - 1, *off = pv_tool_alloc(&tool, c->nk, sizeof *off);
     for (size_t k = 0; k < c->nk; k++) {
         if (hsel >= 0 && (size_t)hsel != k)
             continue;
         double o = (c->omega[k] - c->omega[k0]) / (2 * M_PI * df);
+        /* the offset becomes a loop count: bound it while it is still a double */
+        if (!(fabs(o) <= (double)PV_NQ_MAX))
+            pv_tool_fail(&tool, PV_ERR_USAGE,
+                         "harmonics at %g and %g Hz lie %.3g frequency steps (df = %g Hz) apart, more "
+                         "than one spectrum frame can hold (%ld): choose one with harmonic=",
+                         c->omega[k0] / (2 * M_PI), c->omega[k] / (2 * M_PI), o, df, (long)PV_NQ_MAX);
         if (fabs(o - round(o)) > 1e-6)
             pv_tool_fail(&tool, PV_ERR_USAGE,
                          "harmonics at %g and %g Hz do not share one frequency grid (df = %g Hz): "
@@ -445,15 +453,12 @@ int main(int argc, char **argv)
     FILE *fp = pv_tool_open_input(&tool, a, &name);
     collected c;
     memset(&c, 0, sizeof c);
-    collect(fp, name, &c);
+    outcomp oc[32];
+    size_t noc = 0;
+    collect(fp, name, a, &c, oc, &noc);
     if (fp != stdin)
         fclose(fp);
-    outcomp oc[32];
-    size_t noc = parse_components(pv_get_string(a, "components"), &c.comp, oc);
     int hsel = (int)pv_get_int(a, "harmonic");
-    if (hsel >= (int)c.nk)
-        pv_tool_fail(&tool, PV_ERR_USAGE, "harmonic=%d: the stream has %zu harmonics (0 .. %zu)", hsel,
-                     c.nk, c.nk - 1);
     int kind = pv_get_choice(a, "kind");
     pv_frame fh, fs;
     memset(&fh, 0, sizeof fh);
@@ -482,7 +487,6 @@ int main(int argc, char **argv)
     pv_axis_free(&c.recv);
     pv_axis_free(&c.hyd);
     free(c.q);
-    free(c.seen);
     free(c.L);
     free(c.omega);
     pv_args_free(a);

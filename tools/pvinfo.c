@@ -5,10 +5,11 @@
 #include <string.h>
 
 #include "frame_stats.h"
+#include "qstream.h"
 #include "tool.h"
 
 static const pv_param params[] = {
-    {"brief", PV_P_BOOL, "n", PV_U_NONE, 1, 0, NULL, "one line per frame"},
+    {"brief", PV_P_BOOL, "n", PV_U_NONE, 1, 0, NULL, "one line per frame (and the first frame's history)"},
     {"stats", PV_P_BOOL, "y", PV_U_NONE, 1, 0, NULL, "compute min, max, rms, NaN/Inf counts"},
     {"meta", PV_P_BOOL, "y", PV_U_NONE, 1, 0, NULL, "list metadata and history lines"},
 };
@@ -34,6 +35,90 @@ typedef struct {
     uint64_t frames, problems;
     uint64_t kinds[PV_KIND_MAX + 1];
 } totals;
+
+/* The q frames of one stream, per case and part (a ground stream has a
+ * compliance and a receivers frame per q). */
+typedef struct {
+    uint64_t key, fp;
+    char part[32];
+    pv_qtrack t;
+} qgroup;
+
+typedef struct {
+    qgroup *g;
+    size_t n;
+} qgroups;
+
+static uint64_t part_key(uint64_t fp, const char *part)
+{
+    uint64_t h = fp;
+    for (const char *c = part; *c; c++)
+        h = (h ^ (unsigned char)*c) * 0x100000001b3ULL;
+    return h;
+}
+
+/* Records a q frame; a frame that breaks its group (duplicate, out of its
+ * shard) is reported as a problem. */
+static void track_q(qgroups *qs, const pv_frame *f, const char *name, uint64_t index, totals *tot)
+{
+    if (!pv_meta_get(&f->meta, "q.index"))
+        return;
+    const char *part = pv_meta_get(&f->meta, "part");
+    part = part ? part : "";
+    uint64_t fp = pv_case_fingerprint(&f->meta), key = part_key(fp, part);
+    size_t i = 0;
+    while (i < qs->n && qs->g[i].key != key)
+        i++;
+    if (i == qs->n) {
+        qs->g = pv_tool_realloc(&tool, qs->g, qs->n + 1, sizeof *qs->g);
+        qgroup *g = &qs->g[qs->n++];
+        g->key = key;
+        g->fp = fp;
+        snprintf(g->part, sizeof g->part, "%s", part);
+        pv_qtrack_init(&g->t, name);
+    }
+    char what[300];
+    pv_err err = {0, ""};
+    snprintf(what, sizeof what, "frame %llu", (unsigned long long)index);
+    if (pv_qtrack_add(&qs->g[i].t, &f->meta, what, NULL, &err)) {
+        printf("  PROBLEM: %s\n", err.msg);
+        fprintf(stderr, "pvinfo: %s: %s\n", name, err.msg);
+        tot->problems++;
+    }
+}
+
+/* One line per case: how many of its q arrived; an incomplete one is a problem. */
+static void report_q(qgroups *qs, totals *tot)
+{
+    size_t ncases = 0;
+    for (size_t i = 0; i < qs->n; i++) {
+        int dup = 0;
+        for (size_t j = 0; j < i; j++)
+            dup |= qs->g[j].fp == qs->g[i].fp;
+        ncases += !dup;
+    }
+    for (size_t i = 0; i < qs->n; i++) {
+        const pv_qtrack *t = &qs->g[i].t;
+        pv_err err = {0, ""};
+        int bad = pv_qtrack_finish(t, 0, &err);
+        printf("  q frames%s%s: case %016llx, %ld of q.count %ld%s%s\n", qs->g[i].part[0] ? " part=" : "",
+               qs->g[i].part, (unsigned long long)qs->g[i].fp, t->frames, t->count,
+               t->shards > 1 ? " (sharded)" : "", bad ? ": INCOMPLETE" : ", complete");
+        if (bad) {
+            fprintf(stderr, "pvinfo: %s\n", err.msg);
+            tot->problems++;
+        }
+        pv_qtrack_free(&qs->g[i].t);
+    }
+    if (ncases > 1) {
+        printf("  PROBLEM: q frames of %zu different cases in one stream (no tool combines them)\n", ncases);
+        fprintf(stderr, "pvinfo: q frames of %zu different cases in one stream\n", ncases);
+        tot->problems++;
+    }
+    free(qs->g);
+    qs->g = NULL;
+    qs->n = 0;
+}
 
 /* "f[8] x component[3]" */
 static void axes_brief(const pv_frame *f, char *buf, size_t len)
@@ -108,11 +193,17 @@ static void describe(const pv_frame *f, uint64_t index, uint64_t offset, const p
     if (pv_get_bool(a, "brief")) {
         char ax[256];
         axes_brief(f, ax, sizeof ax);
-        printf("%llu @%llu %s %s count=%llu %s bytes=%llu/%llu %s%s\n",
+        const char *qi = pv_meta_get(&f->meta, "q.index");
+        printf("%llu @%llu %s %s count=%llu %s bytes=%llu/%llu %s%s%s case=%016llx%s\n",
                (unsigned long long)index, (unsigned long long)offset, pv_kind_name(f->kind),
                pv_dtype_name(f->dtype), (unsigned long long)f->count, ax,
-               (unsigned long long)stored, (unsigned long long)decoded, comp,
+               (unsigned long long)stored, (unsigned long long)decoded, comp, qi ? " q.index=" : "",
+               qi ? qi : "", (unsigned long long)pv_case_fingerprint(&f->meta),
                axes_ok ? "" : "  PROBLEM: axes/payload mismatch");
+        if (index == 0 && pv_get_bool(a, "meta")) /* the history once per stream: how it was made */
+            for (size_t i = 0; i < f->meta.n; i++)
+                if (pv_meta_is_history_key(f->meta.kv[i].key))
+                    printf("  %s: %s\n", f->meta.kv[i].key, f->meta.kv[i].val);
     } else {
         printf("frame %llu at byte %llu: kind=%s dtype=%s count=%llu\n",
                (unsigned long long)index, (unsigned long long)offset, pv_kind_name(f->kind),
@@ -125,11 +216,20 @@ static void describe(const pv_frame *f, uint64_t index, uint64_t offset, const p
         int k = pv_frame_naxes(f);
         for (int i = 1; i <= k; i++)
             print_axis(f, i);
+        {
+            uint64_t fp = pv_case_fingerprint(&f->meta);
+            const char *stamped = pv_meta_get(&f->meta, PV_META_CASE_ID);
+            char mine[20];
+            snprintf(mine, sizeof mine, "%016llx", (unsigned long long)fp);
+            printf("  case: %s%s%s%s\n", mine, stamped && strcmp(stamped, mine) ? " (stamped " : "",
+                   stamped && strcmp(stamped, mine) ? stamped : "",
+                   stamped && strcmp(stamped, mine) ? ": metadata edited since)" : "");
+        }
         if (pv_get_bool(a, "meta")) {
             for (size_t i = 0; i < f->meta.n; i++) {
                 const pv_kv *kv = &f->meta.kv[i];
-                if (strcmp(kv->key, "history") == 0)
-                    printf("  history: %s\n", kv->val);
+                if (pv_meta_is_history_key(kv->key))
+                    printf("  %s: %s\n", kv->key, kv->val);
                 else if (!pv_meta_is_axis_key(kv->key) || atoi(kv->key + strcspn(kv->key,
                                                             "0123456789")) > k)
                     printf("  meta: %s=%s\n", kv->key, kv->val);
@@ -158,6 +258,7 @@ static int scan(FILE *fp, const char *name, const pv_args *a, totals *grand)
     totals tot = {0};
     pv_err err = {0, ""};
     pv_frame f;
+    qgroups qs = {0};
     int rc;
     for (;;) {
         uint64_t off = pv_reader_offset(r), idx = pv_reader_frames(r);
@@ -165,10 +266,12 @@ static int scan(FILE *fp, const char *name, const pv_args *a, totals *grand)
         if (rc <= 0)
             break;
         describe(&f, idx, off, r, a, &tot);
+        track_q(&qs, &f, name, idx, &tot);
         pv_frame_free(&f);
         if (ferror(stdout))
             break;
     }
+    report_q(&qs, &tot);
     printf("%s: %llu frame%s, %llu bytes", name, (unsigned long long)tot.frames,
            tot.frames == 1 ? "" : "s", (unsigned long long)pv_reader_offset(r));
     const char *sep = "; kinds: ";

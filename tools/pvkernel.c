@@ -7,6 +7,8 @@
 
 #include "casemeta.h"
 #include "ground.h"
+#include "limits.h"
+#include "qstream.h"
 #include "tool.h"
 
 static const pv_param params[] = {
@@ -25,12 +27,13 @@ static const pv_param params[] = {
     {"b", PV_P_DOUBLE, "", PV_U_VISCOUS, 0, 1e20, NULL, "b = eta / k, N s/m^4 (preset)"},
     {"delta", PV_P_DOUBLE, "", PV_U_NONE, 0, 0.4999, NULL, "hysteretic damping ratio (preset)"},
     {"elastic", PV_P_BOOL, "", PV_U_NONE, 1, 0, NULL, "single-phase soil: ignore the fluid (preset)"},
-    {"speed", PV_P_DOUBLE, "250km/h", PV_U_SPEED, 0.01, 1000, NULL, "train speed V"},
-    {"f0", PV_P_DOUBLE, "0", PV_U_FREQ, -1e4, 1e4, NULL, "load frequency (0: constant load); w = 2 pi f0 + q V"},
+    {"speed", PV_P_DOUBLE, "250km/h", PV_U_SPEED, PV_SPEED_MIN, PV_SPEED_MAX, NULL, "train speed V"},
+    {"f0", PV_P_DOUBLE, "0", PV_U_FREQ, -PV_LOAD_FREQ_MAX, PV_LOAD_FREQ_MAX, NULL,
+     "load frequency (0: constant load); w = 2 pi f0 + q V"},
     {"window", PV_P_DOUBLE, "0", PV_U_TIME, 0, 1e5, NULL,
      "time window T: dq = 2 pi / (V T); 0: 300 m / V + 4 s (a 150 m train, its decay, no wrap-around)"},
     {"fmax", PV_P_DOUBLE, "80", PV_U_FREQ, 1e-3, 1e5, NULL, "receiver frequencies covered around f0"},
-    {"nq", PV_P_INT, "0", PV_U_NONE, 0, 1 << 24, NULL, "q samples (0: from window and fmax)"},
+    {"nq", PV_P_INT, "0", PV_U_NONE, 0, PV_NQ_MAX, NULL, "q samples (0: from window and fmax)"},
     {"q", PV_P_LIST, "", PV_U_WAVENUMBER, -1e6, 1e6, NULL, "explicit q values instead of the grid"},
     {"shard", PV_P_INT, "0", PV_U_NONE, 0, 1 << 20, NULL, "this process's block of the q grid (0-based)"},
     {"shards", PV_P_INT, "1", PV_U_NONE, 1, 1 << 20, NULL, "number of contiguous q blocks"},
@@ -79,6 +82,7 @@ typedef struct {
     size_t np, nz;
     int fixed_freq;
     double freq_w;
+    size_t shard, shards;
 } job;
 
 typedef struct {
@@ -133,8 +137,7 @@ static const char *const comp16[16] = {"ux.tx", "ux.ty", "ux.tz", "ux.h", "uy.tx
                                        "uy.tz", "uy.h",  "uz.tx", "uz.ty", "uz.tz", "uz.h",
                                        "pf.tx", "pf.ty", "pf.tz", "pf.h"};
 
-static void put_common(pv_frame *f, const job *jb, double q, size_t iq, size_t nq, double dq,
-                       int argc, char **argv)
+static void put_common(pv_frame *f, const job *jb, double q, size_t iq, size_t nq, double dq)
 {
     pv_meta_put_soil(&f->meta, &jb->gc.soil, jb->soil_name);
     pv_meta_put_case(&f->meta, &jb->gc);
@@ -144,8 +147,10 @@ static void put_common(pv_frame *f, const job *jb, double q, size_t iq, size_t n
     pv_meta_set(&f->meta, "q.index", "%zu", iq);
     pv_meta_set(&f->meta, "q.count", "%zu", nq);
     if (dq > 0) pv_meta_set(&f->meta, "q.dq", "%.17g", dq);
+    if (jb->shards > 1) pv_meta_set(&f->meta, "q.shard", "%zu/%zu", jb->shard, jb->shards);
     pv_meta_set(&f->meta, "convention", "exp(i(qx+py-wt)), z down, tractions on the ground");
-    pv_frame_add_history(f, tool.name, argc, argv);
+    pv_tool_history(&tool, f);
+    pv_case_stamp(&f->meta);
 }
 
 static void set_hyd_axis(pv_frame *f, int axis, const pv_ground_case *gc)
@@ -158,8 +163,8 @@ static void set_hyd_axis(pv_frame *f, int axis, const pv_ground_case *gc)
 static void set_mode_axis(pv_frame *f, int axis, const char *label, int M)
 {
     size_t n = 3 * (size_t)M;
-    char **names = malloc(n * sizeof *names);
-    char *buf = malloc(n * 16);
+    char **names = pv_tool_alloc(&tool, n, sizeof *names);
+    char *buf = pv_tool_alloc(&tool, n, 16);
     for (size_t i = 0; i < n; i++) {
         names[i] = buf + 16 * i;
         snprintf(names[i], 16, "%c%d", "xyz"[i / M], (int)(i % M));
@@ -167,6 +172,35 @@ static void set_mode_axis(pv_frame *f, int axis, const char *label, int M)
     pv_frame_set_axis_labels(f, axis, label, n, (const char *const *)names);
     free(names);
     free(buf);
+}
+
+/* Frames whose size the parameters fix are checked before any work: a limit
+ * met after hours of computing is a limit that should have been named first. */
+static void check_sizes(const job *jb)
+{
+    const pv_ground_case *gc = &jb->gc;
+    double N = 3.0 * gc->proj.M, nh = gc->nhyd, lim = (double)PV_PAYLOAD_MAX_BYTES;
+    double lists = 0; /* numbers in comma lists of the metadata, ~25 bytes each, twice (history) */
+    if (jb->raw) {
+        double bytes = 16.0 * 16 * (double)jb->np * (double)jb->nz * nh;
+        if (bytes > lim)
+            pv_tool_fail(&tool, PV_ERR_USAGE, "raw=y with %zu p x %zu zraw x %d cases makes frames of "
+                         "%.3g bytes, above the %.3g-byte frame limit: shorten p= or zraw=",
+                         jb->np, jb->nz, gc->nhyd, bytes, lim);
+        lists = (double)(jb->np + jb->nz);
+    } else {
+        double bytes = 16.0 * nh * (double)gc->nr * 4 * N;
+        if (16.0 * nh * N * N > lim || bytes > lim)
+            pv_tool_fail(&tool, PV_ERR_USAGE, "modes=%d with %zu receivers and %d cases makes frames "
+                         "of %.3g bytes, above the %.3g-byte frame limit: fewer modes or receivers",
+                         gc->proj.M, gc->nr, gc->nhyd, fmax(16.0 * nh * N * N, bytes), lim);
+        lists = 3.0 * (double)gc->nr;
+    }
+    double meta = 8192 + 2 * 25 * lists;
+    if (meta > PV_META_MAX_BYTES)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%.0f listed numbers (receivers or raw p/zraw) make frame "
+                     "metadata of about %.3g bytes, above the limit of %u: list fewer", lists, meta,
+                     PV_META_MAX_BYTES);
 }
 
 static int soil_from_args(const pv_args *a, pv_soil *s, const char **name, pv_err *err)
@@ -222,19 +256,22 @@ int main(int argc, char **argv)
     size_t npy = pv_get_list(a, "py", &pys), npz = pv_get_list(a, "pz", &pzs);
     if (npy != npz)
         pv_tool_fail(&tool, PV_ERR_USAGE, "py has %zu values and pz %zu: they pair up", npy, npz);
-    pv_receiver *rc = malloc((ny + nz + npy + 1) * sizeof *rc);
-    if (!rc) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    if (ny + nz + npy > PV_RECEIVERS_MAX)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%zu receivers (y=, z=, py=/pz= together): at most %d",
+                     ny + nz + npy, PV_RECEIVERS_MAX);
+    pv_receiver *rc = pv_tool_alloc(&tool, ny + nz + npy + 1, sizeof *rc);
     for (size_t i = 0; i < ny; i++) rc[i] = (pv_receiver){ys[i], 0.0};
     for (size_t i = 0; i < nz; i++) rc[ny + i] = (pv_receiver){0.0, zs[i]};
     for (size_t i = 0; i < npy; i++) rc[ny + nz + i] = (pv_receiver){pys[i], pzs[i]};
     gc->nr = ny + nz + npy;
     /* a receiver given twice (e.g. z=0 beside the surface's y=0) would make
-     * two identically named receivers that downstream tools cannot tell apart */
+     * two identically named receivers that downstream tools cannot tell apart;
+     * names print the shortest exact form, so distinct receivers never collide */
     for (size_t i = 0; i < gc->nr; i++)
         for (size_t j = i + 1; j < gc->nr; j++)
             if (rc[i].y == rc[j].y && rc[i].z == rc[j].z)
                 pv_tool_fail(&tool, PV_ERR_USAGE,
-                             "receiver (y=%g, z=%g) is given twice (y=, z=, py=/pz= together)",
+                             "receiver (y=%.17g, z=%.17g) is given twice (y=, z=, py=/pz= together)",
                              rc[i].y, rc[i].z);
     gc->rc = rc;
     if (jb.raw) {
@@ -242,6 +279,7 @@ int main(int argc, char **argv)
         jb.nz = pv_get_list(a, "zraw", &jb.zraw);
         if (!jb.np || !jb.nz) pv_tool_fail(&tool, PV_ERR_USAGE, "raw=y needs p and zraw lists");
     }
+    check_sizes(&jb);
 
     /* the q values: explicit list or the grid, then this shard's block */
     const double *qlist;
@@ -249,7 +287,7 @@ int main(int argc, char **argv)
     pv_qgrid grid = {0};
     double *qs;
     if (nq) {
-        qs = malloc(nq * sizeof *qs);
+        qs = pv_tool_alloc(&tool, nq, sizeof *qs);
         memcpy(qs, qlist, nq * sizeof *qs);
     } else {
         double T = pv_get_double(a, "window");
@@ -258,7 +296,7 @@ int main(int argc, char **argv)
             pv_tool_die(&tool, &err);
         if (pv_get_int(a, "nq") > 0) grid.nq = (size_t)pv_get_int(a, "nq");
         nq = grid.nq;
-        qs = malloc(nq * sizeof *qs);
+        qs = pv_tool_alloc(&tool, nq, sizeof *qs);
         for (size_t i = 0; i < nq; i++) qs[i] = pv_qgrid_at(&grid, i);
     }
     /* w = 0 is a regular static point unless k = |(q, p)| = 0 as well */
@@ -273,31 +311,38 @@ int main(int argc, char **argv)
     }
     size_t shards = (size_t)pv_get_int(a, "shards"), shard = (size_t)pv_get_int(a, "shard");
     if (shard >= shards) pv_tool_fail(&tool, PV_ERR_USAGE, "shard=%zu must be below shards=%zu", shard, shards);
+    if (shards > nq) pv_tool_fail(&tool, PV_ERR_USAGE, "shards=%zu exceeds the %zu q samples", shards, nq);
+    jb.shard = shard;
+    jb.shards = shards;
     size_t q_lo = nq * shard / shards, q_hi = nq * (shard + 1) / shards;
 
     size_t lenC = jb.raw ? 0 : pv_ground_compliance_len(gc);
     size_t lenR = jb.raw ? 16 * jb.np * jb.nz * gc->nhyd : pv_ground_receivers_len(gc);
     int nth = (int)pv_get_int(a, "threads");
-    work *wk = calloc(nth, sizeof *wk);
+    if ((size_t)nth > q_hi - q_lo) nth = q_hi > q_lo ? (int)(q_hi - q_lo) : 1; /* idle threads buy nothing */
+    work *wk = pv_tool_alloc(&tool, (size_t)nth, sizeof *wk);
     for (int t = 0; t < nth; t++) {
         wk[t].jb = &jb;
-        wk[t].C = lenC ? malloc(lenC * sizeof(double complex)) : NULL;
-        wk[t].R = lenR ? malloc(lenR * sizeof(double complex)) : NULL;
-        if ((lenC && !wk[t].C) || (lenR && !wk[t].R)) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+        wk[t].C = lenC ? pv_tool_alloc(&tool, lenC, sizeof(double complex)) : NULL;
+        wk[t].R = lenR ? pv_tool_alloc(&tool, lenR, sizeof(double complex)) : NULL;
     }
     pv_tool_refuse_terminal_output(&tool);
     pv_writer *wr = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
+    if (!wr) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
     int verbose = pv_get_bool(a, "verbose") ? 1 : 0;
-    pthread_t *th = malloc(nth * sizeof *th);
+    pthread_t *th = pv_tool_alloc(&tool, (size_t)nth, sizeof *th);
     for (size_t base = q_lo; base < q_hi; base += nth) {
         int nb = (int)((q_hi - base) < (size_t)nth ? q_hi - base : (size_t)nth);
-        for (int t = 0; t < nb; t++) {
-            wk[t].q = qs[base + t];
-            if (nb > 1) pthread_create(&th[t], NULL, run_one, &wk[t]);
-        }
-        if (nb == 1) run_one(&wk[0]);
-        else
-            for (int t = 0; t < nb; t++) pthread_join(th[t], NULL);
+        int started = 0, ec = 0;
+        for (int t = 0; t < nb; t++) wk[t].q = qs[base + t];
+        /* worker 0 runs on this thread; a thread that cannot start is an error */
+        for (int t = 1; t < nb && !ec; t++)
+            if ((ec = pthread_create(&th[t], NULL, run_one, &wk[t])) == 0) started = t;
+        if (!ec) run_one(&wk[0]);
+        for (int t = 1; t <= started; t++) pthread_join(th[t], NULL);
+        if (ec)
+            pv_tool_fail(&tool, PV_ERR_RUNTIME, "cannot start worker thread %d of threads=%d: %s "
+                         "(lower threads=)", started + 1, nth, strerror(ec));
         for (int t = 0; t < nb; t++) {
             if (wk[t].rc) pv_tool_die(&tool, &wk[t].err);
             size_t iq = base + t;
@@ -312,7 +357,7 @@ int main(int argc, char **argv)
                     pv_frame_set_axis_coords(&f, 2, "p", jb.np, jb.praw, "1/m");
                 pv_frame_set_axis_coords(&f, 3, "z", jb.nz, jb.zraw, "m");
                 set_hyd_axis(&f, 4, gc);
-                put_common(&f, &jb, wk[t].q, iq, nq, grid.dq, argc, argv);
+                put_common(&f, &jb, wk[t].q, iq, nq, grid.dq);
                 pv_meta_set(&f.meta, "units", "u: m per Pa of traction (m per m of w_z / Pa of p_f for h); pf: Pa per Pa");
                 if (pv_write(wr, &f, &err)) pv_tool_die(&tool, &err);
                 pv_frame_free(&f);
@@ -322,7 +367,7 @@ int main(int argc, char **argv)
                 set_mode_axis(&f, 1, "input", gc->proj.M);
                 set_mode_axis(&f, 2, "output", gc->proj.M);
                 set_hyd_axis(&f, 3, gc);
-                put_common(&f, &jb, wk[t].q, iq, nq, grid.dq, argc, argv);
+                put_common(&f, &jb, wk[t].q, iq, nq, grid.dq);
                 pv_meta_set(&f.meta, "part", "compliance");
                 pv_meta_set(&f.meta, "quadrature.nodes", "%zu", wk[t].nodes);
                 pv_meta_set(&f.meta, "units", "m^2 per Pa: int u_i psi_m' dy per unit modal traction");
@@ -334,11 +379,11 @@ int main(int argc, char **argv)
                     static const char *const comp4[4] = {"ux", "uy", "uz", "pf"};
                     set_mode_axis(&f, 1, "input", gc->proj.M);
                     pv_frame_set_axis_labels(&f, 2, "component", 4, comp4);
-                    char **names = malloc(gc->nr * sizeof *names);
-                    char *buf = malloc(gc->nr * 48);
+                    char **names = pv_tool_alloc(&tool, gc->nr, sizeof *names);
+                    char *buf = pv_tool_alloc(&tool, gc->nr, PV_RECEIVER_NAME_MAX);
                     for (size_t r = 0; r < gc->nr; r++) {
-                        names[r] = buf + 48 * r;
-                        snprintf(names[r], 48, "y%g:z%g", gc->rc[r].y, gc->rc[r].z);
+                        names[r] = buf + PV_RECEIVER_NAME_MAX * r;
+                        pv_receiver_name(names[r], gc->rc[r].y, gc->rc[r].z);
                     }
                     pv_frame_set_axis_labels(&f, 3, "receiver", gc->nr, (const char *const *)names);
                     free(names);
@@ -347,7 +392,7 @@ int main(int argc, char **argv)
                 } else {
                     pv_frame_set_axis(&f, 1, "none", 1, 0, 1, "");
                 }
-                put_common(&f, &jb, wk[t].q, iq, nq, grid.dq, argc, argv);
+                put_common(&f, &jb, wk[t].q, iq, nq, grid.dq);
                 pv_meta_set(&f.meta, "part", "receivers");
                 pv_meta_set(&f.meta, "units", "u: m per Pa, pf: Pa per Pa of modal traction");
                 if (pv_write(wr, &f, &err)) pv_tool_die(&tool, &err);

@@ -8,21 +8,24 @@
 
 #include "casemeta.h"
 #include "chainframe.h"
+#include "limits.h"
+#include "qstream.h"
 #include "tool.h"
 #include "train.h"
 
 #define MAX_INPUTS 16
-#define TRAIN_VMAX 300.0 /* m/s: a sanity limit for trains */
 
 static const pv_param params[] = {
     {"train", PV_P_STRING, "paper5", PV_U_NONE, 1, 0, NULL,
      "preset (paper5, ice3, thalys, tgv, x2000, single) or a train file"},
-    {"force", PV_P_DOUBLE, "", PV_U_FORCE, 0, 1e9, NULL, "set every axle load to this (default: the train's)"},
+    {"force", PV_P_DOUBLE, "", PV_U_FORCE, 0, PV_AXLE_LOAD_MAX, NULL,
+     "set every axle load to this (default: the train's)"},
     {"amp", PV_P_LIST, "1", PV_U_NONE, -1e6, 1e6, NULL,
      "amplitude of each input's harmonic, relative to the axle loads"},
     {"phase", PV_P_LIST, "0", PV_U_NONE, -1e6, 1e6, NULL,
      "phase of each harmonic, degrees: force amp F cos(Omega t - phase)"},
-    {"speed", PV_P_DOUBLE, "", PV_U_SPEED, 1, 0, NULL, "check: must equal the streams' load.speed"},
+    {"speed", PV_P_DOUBLE, "", PV_U_SPEED, PV_SPEED_MIN, PV_SPEED_MAX, NULL,
+     "check: must equal the streams' load.speed"},
     {"hydraulic", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL,
      "hydraulic cases to keep (default: those of the first input)"},
     {"print", PV_P_BOOL, "n", PV_U_NONE, 1, 0, NULL, "print the train as a train file and exit"},
@@ -61,6 +64,7 @@ typedef struct {
     double complex A;
     double omega;
     int hidx[PV_HYD_COUNT]; /* index on this input's hydraulic axis of each kept case */
+    pv_qtrack track;
 } input;
 
 typedef struct {
@@ -69,7 +73,7 @@ typedef struct {
     const char *hyd[PV_HYD_COUNT];
     long qcount;
     double dq, V;
-    char ry[1 << 14], rz[1 << 14];
+    char *ry, *rz; /* receivers.y, receivers.z of the first frame (owned) */
     long last_index;
 } reference;
 
@@ -83,10 +87,10 @@ static double need_num(const pv_frame *f, const char *key, const char *what)
 
 static void check_speed(double V, const char *what)
 {
-    if (!(V > 0 && V < TRAIN_VMAX))
-        pv_tool_fail(&tool, PV_ERR_USAGE,
-                     "%s: speed %g m/s (%g km/h) is not a train speed (0 < V < %g m/s)", what, V,
-                     V * 3.6, TRAIN_VMAX);
+    if (!(V >= PV_SPEED_MIN && V <= PV_SPEED_MAX))
+        pv_tool_fail(&tool, PV_ERR_FORMAT,
+                     "%s: speed %g m/s (%g km/h) is outside the range [%g, %g] m/s of every tool", what,
+                     V, V * 3.6, PV_SPEED_MIN, PV_SPEED_MAX);
 }
 
 /* The first frame set fixes what every later frame must match. */
@@ -139,7 +143,6 @@ static void set_reference(reference *ref, input *in, size_t nin, const char *hyd
     check_speed(ref->V, in[0].name);
     if (pv_is_set(a, "speed")) {
         double Vs = pv_get_double(a, "speed");
-        check_speed(Vs, "speed=");
         if (!pv_same_number(Vs, ref->V, 1e-9))
             pv_tool_fail(&tool, PV_ERR_USAGE,
                          "speed=%g m/s (%g km/h) does not match the stream's load.speed = %g m/s "
@@ -148,8 +151,8 @@ static void set_reference(reference *ref, input *in, size_t nin, const char *hyd
     }
     const char *ry = pv_meta_get(&in[0].f.meta, "receivers.y");
     const char *rz = pv_meta_get(&in[0].f.meta, "receivers.z");
-    snprintf(ref->ry, sizeof ref->ry, "%s", ry ? ry : "");
-    snprintf(ref->rz, sizeof ref->rz, "%s", rz ? rz : "");
+    ref->ry = pv_tool_strdup(&tool, ry ? ry : "");
+    ref->rz = pv_tool_strdup(&tool, rz ? rz : "");
     ref->last_index = -1;
     (void)nin;
 }
@@ -240,9 +243,7 @@ static void put_train_meta(pv_meta *m, const pv_train *t)
     pv_meta_set(m, "train.axles", "%zu", t->n);
     pv_meta_set(m, "train.length", "%.17g", pv_train_length(t));
     pv_meta_set(m, "train.total_load", "%.17g", pv_train_total_load(t));
-    double *v = malloc(t->n * sizeof *v);
-    if (!v)
-        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    double *v = pv_tool_alloc(&tool, t->n, sizeof *v);
     for (size_t k = 0; k < t->n; k++)
         v[k] = t->ax[k].pos;
     pv_meta_put_list(m, "train.positions", v, t->n);
@@ -268,9 +269,7 @@ int main(int argc, char **argv)
     }
     if (pv_get_bool(a, "print")) {
         size_t need = pv_train_format(&train, NULL, 0) + 1;
-        char *buf = malloc(need);
-        if (!buf)
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+        char *buf = pv_tool_alloc(&tool, need, 1);
         pv_train_format(&train, buf, need);
         fputs(buf, stdout);
         free(buf);
@@ -280,6 +279,10 @@ int main(int argc, char **argv)
     }
 
     size_t nin = pv_args_nfiles(a) ? pv_args_nfiles(a) : 1;
+    if (pv_args_nfiles(a) == 0 && isatty(STDIN_FILENO) && argc == 1) {
+        pv_usage(&tool, stderr); /* a bare call on a terminal: the help, as every tool */
+        exit(PV_EXIT_USAGE);
+    }
     if (pv_args_nfiles(a) == 0 && isatty(STDIN_FILENO))
         pv_tool_fail(&tool, PV_ERR_USAGE,
                      "standard input is a terminal; give coupled streams or pipe one (%s -h for help)",
@@ -303,6 +306,7 @@ int main(int argc, char **argv)
         in[i].rd = pv_reader_new(in[i].fp, in[i].name);
         if (!in[i].rd)
             pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+        pv_qtrack_init(&in[i].track, in[i].name);
         double ph = phase[i] * M_PI / 180;
         in[i].A = amp[i] * (cos(ph) + I * sin(ph));
     }
@@ -322,9 +326,7 @@ int main(int argc, char **argv)
             if (pv_frame_expect_kind(&in[0].f, PV_KIND_COUPLED, tool.name, &e2))
                 pv_tool_die(&tool, &e2);
             set_reference(&ref, in, nin, pv_is_set(a, "hydraulic") ? pv_get_string(a, "hydraulic") : NULL, a);
-            om = malloc(nin * sizeof *om);
-            if (!om)
-                pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+            om = pv_tool_alloc(&tool, nin, sizeof *om);
         }
         long qi0 = -1;
         double q0 = 0;
@@ -334,8 +336,8 @@ int main(int argc, char **argv)
             double q;
             char what[300];
             snprintf(what, sizeof what, "%s frame %ld", in[i].name, frame_no);
-            if (pv_meta_get_long(&in[i].f.meta, "q.index", &qi) || qi < 0 || qi >= ref.qcount)
-                pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: bad or missing 'q.index'", what);
+            if (pv_qtrack_add(&in[i].track, &in[i].f.meta, what, &qi, &err))
+                pv_tool_die(&tool, &err);
             q = need_num(&in[i].f, "q", what);
             if (i == 0) {
                 if (qi <= ref.last_index)
@@ -375,10 +377,8 @@ int main(int argc, char **argv)
         pv_frame_set_axis_labels(&out, 1, "component", ref.nc, (const char *const *)ref.comp.labels);
         pv_frame_set_axis_labels(&out, 2, "receiver", ref.nr, (const char *const *)ref.recv.labels);
         pv_frame_set_axis_labels(&out, 3, "hydraulic", ref.nh, ref.hyd);
-        char **hn = malloc(nharm * sizeof *hn);
-        char *hb = malloc(nharm * 16);
-        if (!hn || !hb)
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+        char **hn = pv_tool_alloc(&tool, nharm, sizeof *hn);
+        char *hb = pv_tool_alloc(&tool, nharm, 16);
         for (size_t k = 0; k < nharm; k++) {
             hn[k] = hb + 16 * k;
             snprintf(hn[k], 16, "h%zu", k);
@@ -399,8 +399,8 @@ int main(int argc, char **argv)
                     "force amplitude F_k amp cos(Omega t - phase), phase in degrees");
         put_train_meta(&out.meta, &train);
         pv_meta_set(&out.meta, "units", "m (displacements), Pa (pf) per 1/m of q");
-        if (pv_frame_add_history(&out, tool.name, argc, argv))
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+        pv_tool_history(&tool, &out);
+        pv_case_stamp(&out.meta);
         if (pv_write(wr, &out, &err))
             pv_tool_die(&tool, &err);
         pv_frame_free(&out);
@@ -410,6 +410,11 @@ int main(int argc, char **argv)
     }
     if (frame_no == 0)
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no frames (an empty stream)", in[0].name);
+    for (size_t i = 0; i < nin; i++) {
+        if (pv_qtrack_finish(&in[i].track, 0, &err))
+            pv_tool_die(&tool, &err);
+        pv_qtrack_free(&in[i].track);
+    }
     if (pv_writer_close(wr, &err))
         pv_tool_die(&tool, &err);
     for (size_t i = 0; i < nin; i++) {
@@ -420,6 +425,8 @@ int main(int argc, char **argv)
     free(om);
     pv_axis_free(&ref.comp);
     pv_axis_free(&ref.recv);
+    free(ref.ry);
+    free(ref.rz);
     pv_train_free(&train);
     pv_args_free(a);
     pv_tool_finish(&tool);

@@ -6,6 +6,7 @@
 
 #include "casemeta.h"
 #include "chainframe.h"
+#include "qstream.h"
 #include "tool.h"
 #include "vibmeasure.h"
 
@@ -108,23 +109,29 @@ static const double *series(const hist *h, size_t c, size_t r, size_t k)
     return (const double *)h->f.data + h->N * (c + h->nc * (r + h->nr * k));
 }
 
-/* Which components (indices) a measure uses. */
+/* Which components (indices) a measure uses; idx holds the axis size, and
+ * a component named twice is refused, so the list always fits. */
 static size_t pick_components(const hist *h, const char *arg, int measure, size_t *idx)
 {
     const pv_axis *ax = &h->ca.ax[1];
     size_t n = 0;
     if (arg && *arg) {
-        char buf[256];
-        snprintf(buf, sizeof buf, "%s", arg);
-        for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
+        char *buf = pv_tool_strdup(&tool, arg), *save = NULL;
+        for (char *t = strtok_r(buf, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
             int j = pv_axis_find_label(ax, t);
             if (j < 0) {
                 char have[200];
                 pv_axis_join(ax, have, sizeof have);
                 pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no component '%s' (it has: %s)", h->where, t, have);
             }
+            for (size_t i = 0; i < n; i++)
+                if (idx[i] == (size_t)j)
+                    pv_tool_fail(&tool, PV_ERR_USAGE, "component=: '%s' is named twice", t);
             idx[n++] = (size_t)j;
         }
+        free(buf);
+        if (n == 0)
+            pv_tool_fail(&tool, PV_ERR_USAGE, "component=%s names no component", arg);
     } else if (measure == M_DEPTH || measure == M_SWEEP) {
         const char *want = measure == M_DEPTH ? "pf" : "vz";
         int j = pv_axis_find_label(ax, want);
@@ -133,16 +140,13 @@ static size_t pick_components(const hist *h, const char *arg, int measure, size_
                          h->where, want);
         idx[n++] = (size_t)j;
     } else {
-        for (size_t j = 0; j < ax->n && n < 64; j++)
+        for (size_t j = 0; j < ax->n; j++)
             if (!(measure == M_KBF || measure == M_BANDS) || is_velocity(ax->labels[j]))
                 idx[n++] = j;
         if (n == 0)
             pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no velocity component (vx, vy, vz): run pvifft "
                                               "with components=vz", h->where);
     }
-    if ((measure == M_KBF || measure == M_BANDS) || (measure == M_SWEEP || measure == M_DEPTH))
-        for (size_t i = 0; i < n; i++)
-            (void)0;
     return n;
 }
 
@@ -188,21 +192,23 @@ static const char *value_unit(int v, const char *comp)
     return v == V_KBFMAX ? "1" : v == V_VDB ? "dB re 2.54e-8 m/s" : unit_of(comp);
 }
 
-static void base_meta(pv_frame *out, const hist *h, int argc, char **argv, const char *measure)
+static void base_meta(pv_frame *out, const hist *h, const char *measure)
 {
     static const char *const drop[] = {"units", NULL};
     if (h && pv_meta_copy_case(&out->meta, &h->f.meta, drop, 1))
         pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
     pv_meta_set(&out->meta, "stat.measure", "%s", measure);
-    pv_frame_add_history(out, tool.name, argc, argv);
+    pv_tool_history(&tool, out);
+    pv_case_stamp(&out->meta);
 }
 
 static void set_series_axes(pv_frame *out, int first, const hist *h, const size_t *ci, size_t nci)
 {
-    const char *names[64];
+    const char **names = pv_tool_alloc(&tool, nci, sizeof *names);
     for (size_t i = 0; i < nci; i++)
         names[i] = h->ca.ax[1].labels[ci[i]];
     pv_frame_set_axis_labels(out, first, "component", nci, names);
+    free(names);
     pv_frame_set_axis_labels(out, first + 1, "receiver", h->nr, (const char *const *)h->ca.ax[2].labels);
     pv_frame_set_axis_labels(out, first + 2, "hydraulic", h->nh, (const char *const *)h->ca.ax[3].labels);
 }
@@ -237,7 +243,16 @@ static void table_quantities(const hist *h, const size_t *ci, size_t nci, int pe
                 d[2] = buf[pv_argmax_abs(buf, h->N)];
                 d[3] = is_velocity(comp) ? pv_kbf(w, x, h->N, h->dt, o->kbfft, buf) : NAN;
                 d[4] = is_velocity(comp) ? pv_vdb(x, h->N, h->dt) : NAN;
+                for (int e = 0; e < (is_velocity(comp) ? 5 : 3); e++)
+                    if (!isfinite(d[e]))
+                        pv_tool_fail(&tool, PV_ERR_RUNTIME, "%s: %s of %s at %s is not finite",
+                                     h->where, qs[e], comp, h->ca.ax[2].labels[r]);
             }
+    int nonvel = 0;
+    for (size_t i = 0; i < nci; i++)
+        nonvel |= !is_velocity(h->ca.ax[1].labels[ci[i]]);
+    if (nonvel && !peak_only) /* the only NaNs a stat frame may hold, and what they mean */
+        pv_meta_set(&out->meta, PV_META_NONFINITE, "NaN: KB_Fmax and VdB of a component that is not a velocity");
     pv_frame_set_axis_labels(out, 1, "quantity", nq, qs);
     set_series_axes(out, 2, h, ci, nci);
     pv_meta_set(&out->meta, "stat.units",
@@ -302,11 +317,9 @@ static void table_bands(const hist *h, const size_t *ci, size_t nci, const opts 
 /* depth: axes z x hydraulic over the receivers at y = 0 */
 static void table_depth(const hist *h, size_t c, const opts *o, pv_rfft *w, double *buf, pv_frame *out)
 {
-    size_t *sel = malloc(h->nr * sizeof *sel), ns = 0;
-    if (!sel)
-        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    size_t *sel = pv_tool_alloc(&tool, h->nr, sizeof *sel), ns = 0;
     for (size_t r = 0; r < h->nr; r++)
-        if (h->y[r] == 0)
+        if (h->y[r] == 0 && h->z[r] >= 0) /* the ground's; not the rail or the embankment top */
             sel[ns++] = r;
     if (ns == 0)
         pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receivers at y = 0 for measure=depth", h->where);
@@ -320,7 +333,7 @@ static void table_depth(const hist *h, size_t c, const opts *o, pv_rfft *w, doub
         if (h->z[sel[i]] == h->z[sel[i - 1]])
             pv_tool_fail(&tool, PV_ERR_USAGE, "%s: two receivers at y = 0, z = %g", h->where, h->z[sel[i]]);
     frame_new(out, ns * h->nh);
-    double *v = out->data, *zs = malloc(ns * sizeof *zs);
+    double *v = out->data, *zs = pv_tool_alloc(&tool, ns, sizeof *zs);
     const char *comp = h->ca.ax[1].labels[c];
     for (size_t i = 0; i < ns; i++) {
         zs[i] = h->z[sel[i]];
@@ -342,8 +355,8 @@ static void print_text(const pv_frame *f, int first)
 {
     pv_err err = {0};
     int na = pv_frame_naxes(f);
-    pv_axis ax[5];
-    for (int i = 0; i < na && i < 5; i++)
+    pv_axis ax[PV_MAX_AXES];
+    for (int i = 0; i < na; i++)
         if (pv_frame_axis(f, i + 1, &ax[i], &err))
             pv_tool_die(&tool, &err);
     const char *meas = pv_meta_get(&f->meta, "stat.measure");
@@ -402,7 +415,7 @@ static void print_text(const pv_frame *f, int first)
             printf("\n");
         }
     }
-    for (int i = 0; i < na && i < 5; i++)
+    for (int i = 0; i < na; i++)
         pv_axis_free(&ax[i]);
 }
 
@@ -431,7 +444,7 @@ int main(int argc, char **argv)
     sweep_row *rows = NULL;
     size_t nrows = 0, sweep_nh = 0;
     char **sweep_hyd = NULL;
-    char sweep_comp[32] = "", sweep_recv[64] = "";
+    char *sweep_comp = NULL, *sweep_recv = NULL;
     hist first_h;
     int have_first = 0;
     double *speeds = NULL, *f0s = NULL;
@@ -448,12 +461,12 @@ int main(int argc, char **argv)
         while ((rc = pv_read(rd, &h.f, &err)) == 1) {
             snprintf(h.where, sizeof h.where, "%s frame %ld", name, k++);
             load_hist(&h);
-            size_t ci[64];
+            size_t *ci = pv_tool_alloc(&tool, h.nc, sizeof *ci);
             size_t nci = pick_components(&h, comp_arg, measure, ci);
             pv_rfft *w = pv_rfft_new(h.N, &err);
-            double *buf = malloc(h.N * sizeof *buf);
-            if (!w || !buf)
+            if (!w)
                 pv_tool_die(&tool, &err);
+            double *buf = pv_tool_alloc(&tool, h.N, sizeof *buf);
             if (measure == M_SWEEP) {
                 /* one row: this run's value per hydraulic case at one receiver */
                 const char *ra = pv_get_string(a, "receiver");
@@ -471,12 +484,12 @@ int main(int argc, char **argv)
                 }
                 const char *cname = h.ca.ax[1].labels[ci[0]];
                 if (!have_first) {
-                    snprintf(sweep_comp, sizeof sweep_comp, "%s", cname);
-                    snprintf(sweep_recv, sizeof sweep_recv, "%s", h.ca.ax[2].labels[r]);
+                    sweep_comp = pv_tool_strdup(&tool, cname);
+                    sweep_recv = pv_tool_strdup(&tool, h.ca.ax[2].labels[r]);
                     sweep_nh = h.nh;
-                    sweep_hyd = calloc(h.nh, sizeof *sweep_hyd);
+                    sweep_hyd = pv_tool_alloc(&tool, h.nh, sizeof *sweep_hyd);
                     for (size_t i = 0; i < h.nh; i++)
-                        sweep_hyd[i] = strdup(h.ca.ax[3].labels[i]);
+                        sweep_hyd[i] = pv_tool_strdup(&tool, h.ca.ax[3].labels[i]);
                 } else {
                     if (h.nh != sweep_nh)
                         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: %zu hydraulic cases, the first run has %zu",
@@ -493,22 +506,24 @@ int main(int argc, char **argv)
                 if (pv_meta_get_double(&h.f.meta, "load.speed", &V) ||
                     pv_meta_get_double(&h.f.meta, "load.omega", &om))
                     pv_tool_fail(&tool, PV_ERR_FORMAT, "%s lacks load.speed or load.omega", h.where);
-                rows = realloc(rows, (nrows + 1) * sizeof *rows);
-                speeds = realloc(speeds, (nrows + 1) * sizeof *speeds);
-                f0s = realloc(f0s, (nrows + 1) * sizeof *f0s);
+                rows = pv_tool_realloc(&tool, rows, nrows + 1, sizeof *rows);
+                speeds = pv_tool_realloc(&tool, speeds, nrows + 1, sizeof *speeds);
+                f0s = pv_tool_realloc(&tool, f0s, nrows + 1, sizeof *f0s);
                 sweep_row *row = &rows[nrows];
-                row->val = malloc(h.nh * sizeof *row->val);
+                row->val = pv_tool_alloc(&tool, h.nh, sizeof *row->val);
                 speeds[nrows] = V;
                 f0s[nrows] = om / (2 * M_PI);
-                for (size_t kk = 0; kk < h.nh; kk++)
+                for (size_t kk = 0; kk < h.nh; kk++) {
                     row->val[kk] = scalar_value(&h, series(&h, ci[0], r, kk), &o, w, buf, cname);
+                    if (!isfinite(row->val[kk]))
+                        pv_tool_fail(&tool, PV_ERR_RUNTIME, "%s: %s of %s at %s is not finite", h.where,
+                                     value_name(o.vmode), cname, sweep_recv);
+                }
                 nrows++;
             } else {
                 if (nout == cap) {
                     cap = cap ? 2 * cap : 8;
-                    outs = realloc(outs, cap * sizeof *outs);
-                    if (!outs)
-                        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+                    outs = pv_tool_realloc(&tool, outs, cap, sizeof *outs);
                 }
                 pv_frame *out = &outs[nout++];
                 static const char *const mname[] = {"summary", "peak", "depth", "sweep", "rms", "kbf", "bands"};
@@ -520,7 +535,7 @@ int main(int argc, char **argv)
                     table_bands(&h, ci, nci, &o, w, buf, out);
                 else
                     table_depth(&h, ci[0], &o, w, buf, out);
-                base_meta(out, &h, argc, argv, mname[measure]);
+                base_meta(out, &h, mname[measure]);
             }
             if (!have_first) {
                 first_h = h;
@@ -536,6 +551,7 @@ int main(int argc, char **argv)
             }
             pv_rfft_free(w);
             free(buf);
+            free(ci);
         }
         if (rc < 0)
             pv_tool_die(&tool, &err);
@@ -574,10 +590,10 @@ int main(int argc, char **argv)
             if (pv_same_number(rows[i].x, rows[i - 1].x, 1e-9) || rows[i].x == rows[i - 1].x)
                 pv_tool_fail(&tool, PV_ERR_USAGE, "measure=sweep: two runs at %s = %g", by == 1 ? "speed" : "f0",
                              rows[i].x);
-        outs = calloc(1, sizeof *outs);
+        outs = pv_tool_alloc(&tool, 1, sizeof *outs);
         nout = 1;
         frame_new(&outs[0], nrows * sweep_nh);
-        double *v = outs[0].data, *xc = malloc(nrows * sizeof *xc);
+        double *v = outs[0].data, *xc = pv_tool_alloc(&tool, nrows, sizeof *xc);
         for (size_t i = 0; i < nrows; i++) {
             xc[i] = rows[i].x;
             for (size_t kk = 0; kk < sweep_nh; kk++)
@@ -589,7 +605,7 @@ int main(int argc, char **argv)
         pv_meta_set(&outs[0].meta, "stat.value", "%s of %s at %s", value_name(o.vmode), sweep_comp, sweep_recv);
         pv_meta_set(&outs[0].meta, "stat.units", "%s", value_unit(o.vmode, sweep_comp));
         pv_meta_set(&outs[0].meta, "stat.runs", "%zu", nrows);
-        pv_frame_add_history(&outs[0], tool.name, argc, argv);
+        pv_tool_history(&tool, &outs[0]);
         free(xc);
     }
 
@@ -618,6 +634,8 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < sweep_nh; i++)
         free(sweep_hyd[i]);
     free(sweep_hyd);
+    free(sweep_comp);
+    free(sweep_recv);
     if (have_first) {
         pv_frame_free(&first_h.f);
         pv_chain_axes_free(&first_h.ca);

@@ -88,8 +88,8 @@ bad() {
 "$syn" gen nq=32 | pvload train=single > l32.pv
 { pvcat frames=0-5 l32.pv; pvcat frames=5- l32.pv; } > dup.pv
 "$syn" gen nq=32 bend=7 | pvload train=single > bend.pv 2>/dev/null
-bad missing-q 3 "skip.pv: q.index 5 is missing (31 of q.count = 32 frames present)" skip.pv
-bad duplicate-q 3 "duplicate q.index 5" dup.pv
+bad missing-q 3 "skip.pv: incomplete: 31 of the 32 q frames arrived, q.index 5 is the first missing" skip.pv
+bad duplicate-q 3 "q.index 5 arrives a second time" dup.pv
 bad non-uniform-q 3 "q is not uniform" bend.pv
 head -c 20000 l1.pv > cut.pv
 bad truncated 3 "truncated" cut.pv

@@ -77,11 +77,11 @@ bad unsorted-axles 2 "unsorted.train:4: axle at 2.5 m is ahead of the previous o
 bad duplicate-axles 2 "dup.train:4: duplicate axle at 2.5 m (also on line 3)" train=dup.train c.pv
 bad empty-train 2 "empty.train: no axles (an empty train)" train=empty.train c.pv
 bad unknown-train 2 "unknown train 'ice9'" train=ice9 c.pv
-bad speed-zero 2 "not a train speed (0 < V < 300 m/s)" speed=0 c.pv
-bad speed-too-high 2 "not a train speed (0 < V < 300 m/s)" speed=1200km/h c.pv
+bad speed-zero 2 "speed=0 is outside the range [0.01, 300] m/s" speed=0 c.pv
+bad speed-too-high 2 "speed=1200km/h (333.333 m/s) is outside the range [0.01, 300] m/s" speed=1200km/h c.pv
 bad speed-mismatch 2 "does not match the stream's load.speed = 50 m/s" speed=250km/h c.pv
 "$syn" gen nq=8 V=400 > fast.pv
-bad stream-too-fast 2 "fast.pv: speed 400 m/s (1440 km/h) is not a train speed" fast.pv
+bad stream-too-fast 3 "fast.pv: speed 400 m/s (1440 km/h) is outside the range [0.01, 300] m/s of every tool" fast.pv
 "$syn" gen nq=64 V=50 T=8 hydraulic=permeable > perm.pv
 bad missing-hydraulic 2 "perm.pv frame 0 has no hydraulic case 'impermeable' (it has: permeable)" hydraulic=impermeable perm.pv
 bad missing-hydraulic-2nd 2 "perm.pv frame 0 has no hydraulic case 'impermeable'" amp=1,1 phase=0,0 c.pv perm.pv
@@ -96,10 +96,13 @@ bad wrong-kind 3 "pvload needs a 'coupled' frame, got a 'loaded' frame" l.pv
 : > empty.pv
 bad empty-stream 3 "empty.pv: no frames" empty.pv
 
-# A truncated stream: the complete frames before the damage, then exit 3.
+# A truncated stream: the complete frames before the damage, then exit 3;
+# what was written reads as frames, and pvinfo calls the q stream incomplete.
 head -c 3000 c.pv > cut.pv
 run pvload cut.pv
-if [ "$rc" -eq 3 ] && grep -q "truncated" "$T/err" && pvinfo "$T/out" > /dev/null 2>&1; then
+pvinfo "$T/out" > "$T/info" 2>/dev/null; irc=$?
+if [ "$rc" -eq 3 ] && grep -q "truncated" "$T/err" && [ "$irc" -eq 3 ] && grep -q "INCOMPLETE" "$T/info" &&
+    ! grep -q "STREAM ERROR" "$T/info"; then
     pass truncated-stream
 else
     fail truncated-stream "status $rc, stderr: $(head -c 200 "$T/err")"

@@ -61,6 +61,8 @@ static void roundtrip(int dtype, int level, int tricky)
     pv_meta_set(&in.meta, "note", "tab\there, unicode \xc3\xa9\xe2\x82\xac, = signs = ok");
     pv_meta_add(&in.meta, "history", "pvtest 1 a=1");
     pv_meta_add(&in.meta, "history", "pvtest 2 b='x y'");
+    if (tricky) /* NaN and Inf on purpose: the writer refuses them unless told so */
+        pv_meta_set(&in.meta, PV_META_NONFINITE, "test: special values round trip");
 
     fx_bytes b = fx_write(&in, 1, level);
     FILE *fp = fmemopen(b.buf, b.len, "rb");

@@ -1,0 +1,194 @@
+#include "qstream.h"
+#include "limits.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Keys that differ from one q frame of a case to the next. */
+static const char *const PV_FRAME_KEYS[] = {
+    "q", "omega", "q.index", "q.shard", "part", "quadrature.nodes", "units",
+    "couple.fz_ground", "couple.rcond", PV_META_CASE_ID, NULL,
+};
+
+int pv_meta_is_frame_key(const char *key)
+{
+    for (size_t i = 0; PV_FRAME_KEYS[i]; i++)
+        if (strcmp(key, PV_FRAME_KEYS[i]) == 0)
+            return 1;
+    return 0;
+}
+
+static int in_case(const char *key)
+{
+    return !pv_meta_is_axis_key(key) && !pv_meta_is_history_key(key) && !pv_meta_is_frame_key(key);
+}
+
+static int cmp_kv(const void *a, const void *b)
+{
+    const pv_kv *x = *(const pv_kv *const *)a, *y = *(const pv_kv *const *)b;
+    int c = strcmp(x->key, y->key);
+    return c ? c : strcmp(x->val, y->val);
+}
+
+static uint64_t fnv1a(uint64_t h, const char *s, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        h ^= (unsigned char)s[i];
+        h *= 0x100000001b3ULL;
+    }
+    return h;
+}
+
+uint64_t pv_case_fingerprint(const pv_meta *m)
+{
+    const pv_kv **v = malloc((m->n ? m->n : 1) * sizeof *v);
+    if (!v)
+        return 0;
+    size_t n = 0;
+    for (size_t i = 0; i < m->n; i++)
+        if (in_case(m->kv[i].key))
+            v[n++] = &m->kv[i];
+    qsort(v, n, sizeof *v, cmp_kv);
+    uint64_t h = 0xcbf29ce484222325ULL;
+    for (size_t i = 0; i < n; i++) {
+        h = fnv1a(h, v[i]->key, strlen(v[i]->key));
+        h = fnv1a(h, "=", 1);
+        h = fnv1a(h, v[i]->val, strlen(v[i]->val));
+        h = fnv1a(h, "\n", 1);
+    }
+    free(v);
+    return h ? h : 1;
+}
+
+int pv_case_stamp(pv_meta *m)
+{
+    uint64_t h = pv_case_fingerprint(m);
+    if (!h) {
+        pv_meta_mark_failed(m, PV_META_CASE_ID);
+        return -1;
+    }
+    return pv_meta_set(m, PV_META_CASE_ID, "%016llx", (unsigned long long)h);
+}
+
+void pv_qtrack_init(pv_qtrack *t, const char *name)
+{
+    memset(t, 0, sizeof *t);
+    snprintf(t->name, sizeof t->name, "%s", name ? name : "<stream>");
+}
+
+void pv_qtrack_free(pv_qtrack *t)
+{
+    free(t->seen);
+    free(t->shard_seen);
+    t->seen = t->shard_seen = NULL;
+}
+
+#define PV_QCOUNT_MAX PV_NQ_MAX
+
+static int bit(const unsigned char *b, long i) { return (b[i >> 3] >> (i & 7)) & 1; }
+static void set_bit(unsigned char *b, long i) { b[i >> 3] |= (unsigned char)(1u << (i & 7)); }
+
+/* "k/n" with 0 <= k < n <= count. */
+static int parse_shard(const char *s, long count, long *k, long *n)
+{
+    char *end;
+    *k = strtol(s, &end, 10);
+    if (end == s || *end != '/')
+        return -1;
+    const char *p = end + 1;
+    *n = strtol(p, &end, 10);
+    if (end == p || *end || *n < 1 || *n > count || *k < 0 || *k >= *n)
+        return -1;
+    return 0;
+}
+
+static long block_lo(long count, long k, long n) { return (long)((int64_t)count * k / n); }
+
+int pv_qtrack_add(pv_qtrack *t, const pv_meta *m, const char *what, long *qindex, pv_err *err)
+{
+    long qc, qi, k = 0, n = 1;
+    if (pv_meta_get_long(m, "q.count", &qc) || qc < 1 || qc > PV_QCOUNT_MAX)
+        return pv_fail(err, PV_ERR_FORMAT, "%s: bad or missing 'q.count' (1 .. %ld)", what,
+                       PV_QCOUNT_MAX);
+    if (pv_meta_get_long(m, "q.index", &qi) || qi < 0 || qi >= qc)
+        return pv_fail(err, PV_ERR_FORMAT, "%s: bad or missing 'q.index' (0 .. q.count - 1 = %ld)",
+                       what, qc - 1);
+    const char *sh = pv_meta_get(m, "q.shard");
+    if (sh && parse_shard(sh, qc, &k, &n))
+        return pv_fail(err, PV_ERR_FORMAT, "%s: q.shard='%s' is not k/n with 0 <= k < n <= q.count",
+                       what, sh);
+    if (qi < block_lo(qc, k, n) || qi >= block_lo(qc, k + 1, n))
+        return pv_fail(err, PV_ERR_FORMAT, "%s: q.index %ld lies outside shard %ld/%ld", what, qi, k, n);
+    uint64_t fp = pv_case_fingerprint(m);
+    if (!fp)
+        return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
+    if (!t->started) {
+        t->count = qc;
+        t->shards = n;
+        t->fp = fp;
+        t->seen = calloc((size_t)(qc + 7) / 8, 1);
+        t->shard_seen = calloc((size_t)n, 1);
+        if (!t->seen || !t->shard_seen)
+            return pv_fail(err, PV_ERR_RUNTIME, "out of memory for a grid of %ld q", qc);
+        t->started = 1;
+    } else {
+        if (qc != t->count)
+            return pv_fail(err, PV_ERR_FORMAT, "%s: q.count = %ld, the stream began with %ld: frames "
+                           "of different q grids", what, qc, t->count);
+        if (n != t->shards)
+            return pv_fail(err, PV_ERR_FORMAT, "%s: q.shard '%s' belongs to a split in %ld, the stream "
+                           "began with a split in %ld", what, sh, n, t->shards);
+        if (fp != t->fp)
+            return pv_fail(err, PV_ERR_FORMAT,
+                           "%s: describes another case than the stream's first frame (case %016llx, "
+                           "first %016llx: soil, load, receivers, hydraulic cases or grid differ; "
+                           "pvinfo shows both)", what, (unsigned long long)fp,
+                           (unsigned long long)t->fp);
+    }
+    if (bit(t->seen, qi))
+        return pv_fail(err, PV_ERR_FORMAT, "%s: q.index %ld arrives a second time", what, qi);
+    set_bit(t->seen, qi);
+    t->shard_seen[k] = 1;
+    t->frames++;
+    if (qindex)
+        *qindex = qi;
+    return 0;
+}
+
+long pv_qtrack_first_missing(const pv_qtrack *t)
+{
+    for (long i = 0; t->started && i < t->count; i++)
+        if (!bit(t->seen, i))
+            return i;
+    return -1;
+}
+
+int pv_qtrack_finish(const pv_qtrack *t, int need_all, pv_err *err)
+{
+    if (!t->started)
+        return 0;
+    for (long k = 0; k < t->shards; k++) {
+        long lo = block_lo(t->count, k, t->shards), hi = block_lo(t->count, k + 1, t->shards);
+        if (!t->shard_seen[k]) {
+            if (need_all)
+                return pv_fail(err, PV_ERR_FORMAT,
+                               "%s: incomplete: shard %ld/%ld (q.index %ld .. %ld) is missing; "
+                               "concatenate every shard", t->name, k, t->shards, lo, hi - 1);
+            continue;
+        }
+        long have = 0, miss = -1;
+        for (long i = lo; i < hi; i++) {
+            if (bit(t->seen, i))
+                have++;
+            else if (miss < 0)
+                miss = i;
+        }
+        if (miss >= 0)
+            return pv_fail(err, PV_ERR_FORMAT,
+                           "%s: incomplete: %ld of the %ld q frames%s arrived, q.index %ld is the first "
+                           "missing (an interrupted run upstream?)", t->name, have, hi - lo,
+                           t->shards > 1 ? " of its shard" : "", miss);
+    }
+    return 0;
+}

@@ -1,0 +1,56 @@
+/* What makes frames belong together, and whether a q stream is whole.
+ *
+ * The case of a frame is all its metadata except the axes, the history lines
+ * and the keys that change from one q frame to the next (PV_FRAME_KEYS in
+ * qstream.c: q, omega, q.index, q.shard, part, quadrature.nodes, units, the
+ * per-q diagnostics of pvcouple). Its fingerprint is a 64-bit FNV-1a hash of
+ * those key=value lines, sorted; writers stamp it as case.id, readers
+ * recompute it and refuse a frame whose case differs from the first one's,
+ * so streams of different soils, receivers, hydraulic orders or grids cannot
+ * be mixed silently.
+ *
+ * A q stream is whole when, for each shard it holds (q.shard = "k/n", absent
+ * for an unsharded stream), every q.index of that shard's block
+ * [q.count k / n, q.count (k+1) / n) arrived exactly once. Tools that need the
+ * whole grid (pvifft) also need every shard. */
+#ifndef PV_QSTREAM_H
+#define PV_QSTREAM_H
+
+#include <stdint.h>
+
+#include "frame.h"
+
+#define PV_META_CASE_ID "case.id"
+
+/* 1 for a key that varies between the q frames of one case. */
+int pv_meta_is_frame_key(const char *key);
+/* The case fingerprint of m (see above); 0 on out of memory (never a real hash). */
+uint64_t pv_case_fingerprint(const pv_meta *m);
+/* Sets case.id to the fingerprint, as 16 hex digits. */
+int pv_case_stamp(pv_meta *m);
+
+/* The q frames seen in one stream. */
+typedef struct {
+    char name[256];      /* stream name for messages */
+    int started;
+    uint64_t fp;         /* case fingerprint of the first frame */
+    long count;          /* q.count */
+    long shards;         /* n of q.shard (1 if absent) */
+    unsigned char *seen; /* bitmap of q.index */
+    unsigned char *shard_seen;
+    long frames;
+} pv_qtrack;
+
+void pv_qtrack_init(pv_qtrack *t, const char *name);
+/* Records one q frame: checks its case against the first frame's, q.count,
+ * q.shard and q.index (in range, not seen before). what names the frame in
+ * messages. *qindex receives its q.index. */
+int pv_qtrack_add(pv_qtrack *t, const pv_meta *m, const char *what, long *qindex, pv_err *err);
+/* At the end of the stream: every shard present is complete; need_all: every
+ * q of the grid is present. */
+int pv_qtrack_finish(const pv_qtrack *t, int need_all, pv_err *err);
+/* How many q frames arrived, and the first missing q.index of the grid (-1 if none). */
+long pv_qtrack_first_missing(const pv_qtrack *t);
+void pv_qtrack_free(pv_qtrack *t);
+
+#endif
