@@ -50,7 +50,9 @@ int pv_hs_freq_init(pv_hs_freq *hf, const pv_soil *s, double omega, pv_err *err)
     memset(hf, 0, sizeof *hf);
     hf->omega = omega;
     hf->elastic = s->elastic;
-    double sg = omega > 0 ? 1.0 : -1.0;
+    /* hysteretic damping mu (1 - 2 i delta sgn w): none at w = 0, where the static
+     * response must be real (G(-q,-p,-w) = conj G at w = 0) */
+    double sg = omega > 0 ? 1.0 : omega < 0 ? -1.0 : 0.0;
     double complex damp = 1.0 - 2.0 * I * s->delta * sg;
     hf->mu = s->mu * damp;
     hf->lambda = s->lambda * damp;

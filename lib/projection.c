@@ -25,19 +25,34 @@ static const double gl_w[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066
                                0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
                                0.2223810344533745, 0.1012285362903763};
 
+/* sin(x)/x, accurate for every x (its Taylor series near 0). */
+static double sinc(double x)
+{
+    double x2 = x * x;
+    return fabs(x) < 1e-4 ? 1.0 - x2 / 6.0 * (1.0 - x2 / 20.0) : sin(x) / x;
+}
+
+/* s / D_m = sin(p a) / (p^2 - p_m^2), without cancellation near p = +-p_m:
+ * sin(p a) = sigma_m sin((p -+ p_m) a), so s / D_m = sigma_m a sinc((p -+ p_m) a) / (p +- p_m),
+ * taking the sign of the root nearer p. Needs m >= 1. */
+static double s_over_D(int m, double a, double p)
+{
+    double pm = m * M_PI / a, sg = (m & 1) ? -1.0 : 1.0;
+    return p >= 0 ? sg * a * sinc((p - pm) * a) / (p + pm) : sg * a * sinc((p + pm) * a) / (p - pm);
+}
+
 double pv_mode_f(int m, double a, double p)
 {
-    double pm = m * M_PI / a, d = p * p - pm * pm, sg = (m & 1) ? -1.0 : 1.0;
-    if (fabs(d) < 1e-12 * (pm * pm + 1.0 / (a * a))) return m == 0 ? 2.0 * a : a;
-    return sg * 2.0 * p * sin(p * a) / d;
+    if (m == 0) return 2.0 * a * sinc(p * a); /* its limit 2 a at p = 0 included */
+    double sg = (m & 1) ? -1.0 : 1.0;
+    return sg * 2.0 * p * s_over_D(m, a, p);
 }
 
 double complex pv_mode_g(int m, double a, double p)
 {
-    double pm = m * M_PI / a, d = p * p - pm * pm, sg = (m & 1) ? -1.0 : 1.0;
     if (m == 0) return 0;
-    if (fabs(d) < 1e-12 * pm * pm) return -I * a * (p > 0 ? 1.0 : -1.0);
-    return -I * sg * 2.0 * pm * sin(p * a) / d;
+    double pm = m * M_PI / a, sg = (m & 1) ? -1.0 : 1.0;
+    return -I * sg * 2.0 * pm * s_over_D(m, a, p);
 }
 
 static int push_node(pv_quad *Q, double p, double w)
@@ -321,20 +336,18 @@ int pv_project_receivers(const pv_hs_freq *hf, pv_hydraulic hyd, double q, const
             double p = Qr->p[n];
             double complex Gf[4][4];
             pv_hs_green(hf, hyd, q, p, z, Gf);
-            double w = Qr->w[n] / M_PI, cy = cos(p * y), sy = sin(p * y), s = sin(p * a);
-            for (int m = 0; m < M; m++) {
-                double pm = m * M_PI / a, D = p * p - pm * pm;
-                /* s / D, regular at p = p_m: the limit is sigma_m a / (2 p_m) */
-                sm[m] = fabs(D) < 1e-12 * (pm * pm + 1) ? (m == 0 ? 0.0 : ((m & 1) ? -1.0 : 1.0) * a / (2 * pm)) : s / D;
-            }
+            double w = Qr->w[n] / M_PI, cy = cos(p * y), sy = sin(p * y);
+            /* s / D_m, regular at p = p_m; mode 0 is set through f_0 below */
+            sm[0] = 0.0;
+            for (int m = 1; m < M; m++) sm[m] = s_over_D(m, a, p);
             /* G_ij phi_jm is odd in p exactly when i = y (for every j): even
              * parts pair with cos(p y), odd parts with i sin(p y) */
             double complex wt[4];
             for (int i = 0; i < 4; i++) wt[i] = w * (i == PV_UY ? I * sy : cy);
             for (int m = 0; m < M; m++) {
                 double sg = (m & 1) ? -1.0 : 1.0, pm = m * M_PI / a;
-                /* f_m = sg 2 p sm, g_m = -i sg 2 p_m sm */
-                double fm = sg * 2.0 * p * sm[m];
+                /* f_m = sg 2 p sm, g_m = -i sg 2 p_m sm; f_0 = 2 a sinc(p a) -> 2 a at p = 0 */
+                double fm = m == 0 ? 2.0 * a * sinc(p * a) : sg * 2.0 * p * sm[m];
                 double complex gm = -I * sg * 2.0 * pm * sm[m];
                 for (int i = 0; i < 4; i++) {
                     Rr[i * NN + idx(M, 0, m)] += wt[i] * Gf[i][PV_TX] * fm;
