@@ -2,6 +2,7 @@
  * half-space for a moving load, projected onto the embankment footprint. */
 #include <math.h>
 #include <pthread.h>
+#include <sys/resource.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -203,6 +204,23 @@ static void check_sizes(const job *jb)
                      PV_META_MAX_BYTES);
 }
 
+/* Each worker thread costs address space the tool does not allocate itself:
+ * OpenBLAS's packing buffer (128 MiB), a malloc arena (64 MiB) and a stack.
+ * Under an address-space limit (ulimit -v) OpenBLAS spins for ever waiting for
+ * a buffer it cannot get, so the limit is checked before the threads start. */
+#define WORKER_AS_BYTES (208.0 * 1024 * 1024)
+static void check_address_space(int nth, size_t lenC, size_t lenR)
+{
+    struct rlimit rl;
+    if (nth < 2 || getrlimit(RLIMIT_AS, &rl) != 0 || rl.rlim_cur == RLIM_INFINITY) return;
+    double need = 256.0 * 1024 * 1024 + nth * (WORKER_AS_BYTES + 16.0 * (double)(lenC + lenR));
+    if (need > (double)rl.rlim_cur)
+        pv_tool_fail(&tool, PV_ERR_USAGE,
+                     "threads=%d needs about %.0f MiB of address space, above the limit of %.0f MiB "
+                     "(ulimit -v): lower threads= (threads=1 needs no extra)", nth,
+                     need / 1048576.0, (double)rl.rlim_cur / 1048576.0);
+}
+
 static int soil_from_args(const pv_args *a, pv_soil *s, const char **name, pv_err *err)
 {
     *name = pv_get_string(a, "soil");
@@ -320,6 +338,7 @@ int main(int argc, char **argv)
     size_t lenR = jb.raw ? 16 * jb.np * jb.nz * gc->nhyd : pv_ground_receivers_len(gc);
     int nth = (int)pv_get_int(a, "threads");
     if ((size_t)nth > q_hi - q_lo) nth = q_hi > q_lo ? (int)(q_hi - q_lo) : 1; /* idle threads buy nothing */
+    check_address_space(nth, lenC, lenR);
     work *wk = pv_tool_alloc(&tool, (size_t)nth, sizeof *wk);
     for (int t = 0; t < nth; t++) {
         wk[t].jb = &jb;
