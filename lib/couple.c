@@ -10,7 +10,15 @@ int pv_embankment_check(const pv_embankment *E, pv_err *err)
     if (E->M < 1) return pv_fail(err, PV_ERR_USAGE, "modes=%d: at least one mode is needed", E->M);
     if (!(E->a > 0)) return pv_fail(err, PV_ERR_USAGE, "embankment half-width a_e=%g must be > 0", E->a);
     if (pv_layer_check(&E->layer, err)) return -1;
-    return pv_track_check(&E->track, E->a, err);
+    if (pv_track_check(&E->track, E->a, err)) return -1;
+    /* the mortar tail must reach p h >= 16 for the rail feet's asymptotics:
+     * a footprint that asks for more tail modes than the cap is refused, not cut */
+    double mh = 16 * E->a / (M_PI * E->track.c / 2);
+    if (E->track.kind == PV_TRACK_FULL && E->track.sleeper == PV_SLEEPER_MORTAR && mh > PV_MORTAR_TAIL_MAX)
+        return pv_fail(err, PV_ERR_USAGE,
+                       "sleeper=mortar with c=%g m and ae=%g m needs %.0f tail modes, more than %d: widen c, "
+                       "narrow ae, or use sleeper=weak", E->track.c, E->a, mh, PV_MORTAR_TAIL_MAX);
+    return 0;
 }
 
 /* Solves S X = R for three right-hand sides in place (partial pivoting). */
@@ -54,7 +62,7 @@ int pv_mortar_tail_modes(const pv_embankment *E)
     if (Mt < E->M + 64) Mt = E->M + 64;
     /* far enough for the Bessel functions of the rail feet to be asymptotic,
      * p h >= 16 (272 modes for the paper's track), within reason */
-    double mh = fmin(16 * a / (M_PI * h), 4096);
+    double mh = 16 * a / (M_PI * h); /* <= PV_MORTAR_TAIL_MAX: pv_embankment_check */
     if (Mt < (int)mh) Mt = (int)mh;
     return Mt;
 }

@@ -55,6 +55,7 @@ int pv_couple_solve(const pv_embankment *E, double q, double omega, const double
  * and, t0, at y = 0 (pv_couple_solve uses its x row). nI = np + 2 nr
  * (pv_mortar_sizes). */
 #define PV_MORTAR_TAIL 16
+#define PV_MORTAR_TAIL_MAX 4096 /* tail modes of the mortar form at most */
 int pv_mortar_tail_modes(const pv_embankment *E);
 int pv_mortar_tail(const pv_embankment *E, double q, double omega, const double complex *C, int Mk,
                    double complex *Ft, double complex *t0, pv_err *err);

@@ -3,6 +3,9 @@
 # Table 3 embankment and the Table 4 saturated ground (b = 1e6 N s/m^4), for
 # the permeable and the impermeable ground surface: the vertical velocity at
 # the ground surface under the centre line, as a time history and a spectrum.
+# The embankment is read as docs/PAPER.md reads it (EMB=paper-stiff: mu_e =
+# 54 MPa, the only reading with the critical speed above Vs that the paper
+# states); EMB=paper takes Table 3's 5.4 MPa as printed.
 # Every target is written to a temporary name and renamed when complete; a
 # pipeline fails when any of its commands does (.DELETE_ON_ERROR, pipefail).
 BIN ?= bin
@@ -10,6 +13,7 @@ OUT ?= out/demo
 SPEED ?= 250km/h
 MODES ?= 32
 THREADS ?= 2
+EMB ?= paper-stiff
 SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -ec
 .DELETE_ON_ERROR:
@@ -18,7 +22,8 @@ SHELL := /bin/bash
 CASES := permeable impermeable
 
 all: $(OUT)/fig5.png $(OUT)/peaks.txt
-	@echo "Figure 5 case: $(SPEED), constant axle loads, ground surface y = 0, z = 0"
+	@echo "Figure 5 case: $(SPEED), constant axle loads, ground surface y = 0, z = 0,"
+	@echo "  embankment=$(EMB) ($(if $(filter paper-stiff,$(EMB)),mu_e = 54 MPa: the reading docs/PAPER.md uses,mu_e = 5.4 MPa as Table 3 prints it; docs/PAPER.md uses EMB=paper-stiff))"
 	@awk '/^vz y0:z0/ { printf "  peak vertical velocity, %-11s surface: %6.1f mm/s at t = %+.3f s\n", $$5, 1000 * $$7, $$8 }' $(OUT)/peaks.txt
 	@echo "  picture: $(OUT)/fig5.png   streams and tables: $(OUT)/"
 
@@ -29,7 +34,7 @@ $(OUT)/ground.pv:
 	mv $@.tmp $@
 
 $(OUT)/coupled.pv: $(OUT)/ground.pv
-	$(BIN)/pvcouple $< > $@.tmp
+	$(BIN)/pvcouple embankment=$(EMB) $< > $@.tmp
 	mv $@.tmp $@
 
 $(OUT)/loaded.pv: $(OUT)/coupled.pv

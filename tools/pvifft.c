@@ -268,6 +268,7 @@ static void warn_window(const double *u, size_t N, const outcomp *oc, size_t noc
     const char groups[] = "uvap";
     double worst = 0;
     const char *wname = "";
+    size_t wr = 0, wh = 0;
     size_t nser = noc * c->nr * c->nh;
     for (size_t s = 0; s < nser; s++) {
         const outcomp *o = &oc[s % noc];
@@ -280,6 +281,8 @@ static void warn_window(const double *u, size_t N, const outcomp *oc, size_t noc
         if (r > worst) {
             worst = r;
             wname = o->name;
+            wr = (s / noc) % c->nr;
+            wh = s / (noc * c->nr);
         }
     }
     double Ltrain = 0;
@@ -292,8 +295,8 @@ static void warn_window(const double *u, size_t N, const outcomp *oc, size_t noc
     size_t l = 0;
     if (edge_bad)
         l += (size_t)snprintf(msg + l, sizeof msg - l,
-                              "|%s| in the outer 2.5%% of the window reaches %.2g of its peak (wrap-around)",
-                              wname, worst);
+                              "|%s| at %s (%s) in the outer 2.5%% of the window reaches %.2g of its peak "
+                              "(wrap-around)", wname, c->recv.labels[wr], c->hyd.labels[wh], worst);
     if (fit_bad)
         l += (size_t)snprintf(msg + l, sizeof msg - l,
                               "%sthe train's passage (0 .. %.3g s) is not inside the middle 60%% of the "

@@ -127,6 +127,7 @@ check top-speed-through-the-chain test -s fast.pv
 
 # 9. Caps are errors that say what was asked.
 refuse nq-cap 2 "need 2e+10 q samples" pvkernel speed=1 window=1e5 fmax=1e5
+refuse mortar-tail-cap 2 "tail modes, more than 4096" pvcouple c=1e-4 k.pv
 
 # 10. Names from numbers are unique; text is what the docs say; bytes that are not UTF-8.
 pvkernel speed=70km/h modes=2 nq=8 accuracy=1 z=1.0000001,1.0000002 > close.pv
