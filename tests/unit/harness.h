@@ -27,11 +27,43 @@ static const char *pvt_suite = "unit";
         }                                                                         \
     } while (0)
 
-/* |a - b| <= rtol * max(|a|, |b|) + atol, complex-aware. */
+/* NaN must fail. fmax and fmin drop a NaN argument, so a worst error
+ * accumulated with them passes with a NaN in it, and so does a count of
+ * bad points taken with `err > tol`. Accumulate errors with pvt_max (and
+ * pvt_min), count failures with pvt_bad, and compare with `err < tol` or
+ * `err <= tol`, which are false for NaN. */
+
+/* The larger of a and b; NaN when either is NaN, so that a NaN sticks. */
+static inline double pvt_max(double a, double b) { return isnan(a) || isnan(b) ? NAN : a > b ? a : b; }
+
+/* The smaller of a and b; NaN when either is NaN. */
+static inline double pvt_min(double a, double b) { return isnan(a) || isnan(b) ? NAN : a < b ? a : b; }
+
+/* For a running worst with a location: whether err replaces worst. A NaN
+ * replaces a number and nothing replaces a NaN (`!(err <= worst)` alone
+ * would let the next finite error overwrite it). */
+static inline int pvt_worse(double err, double worst) { return !isnan(worst) && !(err <= worst); }
+
+/* err is above tol or not a number: for counting bad points. */
+static inline int pvt_bad(double err, double tol) { return !(err <= tol); }
+
+static inline int pvt_cfinite(double complex z) { return isfinite(creal(z)) && isfinite(cimag(z)); }
+
+/* |a - b| / max(|b|, floor), the error of a relative to the reference b;
+ * NaN when a or b is not finite, 0 when they are equal. */
+static inline double pvt_relerr(double complex a, double complex b, double floor)
+{
+    if (!pvt_cfinite(a) || !pvt_cfinite(b) || isnan(floor)) return NAN;
+    double d = cabs(a - b);
+    return d == 0 ? 0 : d / (cabs(b) > floor ? cabs(b) : floor);
+}
+
+/* |a - b| <= rtol * max(|a|, |b|) + atol, complex-aware; false unless both
+ * are finite (an infinite b would otherwise accept any finite a). */
 static inline int pvt_close(double complex a, double complex b, double rtol, double atol)
 {
-    double s = fmax(cabs(a), cabs(b));
-    return isfinite(creal(a)) && isfinite(cimag(a)) && cabs(a - b) <= rtol * s + atol;
+    double s = pvt_max(cabs(a), cabs(b));
+    return pvt_cfinite(a) && pvt_cfinite(b) && cabs(a - b) <= rtol * s + atol;
 }
 
 #define CHECK_CLOSE(name, a, b, rtol, atol)                                       \
@@ -40,7 +72,7 @@ static inline int pvt_close(double complex a, double complex b, double rtol, dou
         CHECK(name, pvt_close(pvt_a, pvt_b, rtol, atol),                          \
               "got %.12g%+.12gi, want %.12g%+.12gi (rel err %.3g)", creal(pvt_a), \
               cimag(pvt_a), creal(pvt_b), cimag(pvt_b),                           \
-              cabs(pvt_a - pvt_b) / fmax(cabs(pvt_b), 1e-300));                   \
+              pvt_relerr(pvt_a, pvt_b, 1e-300));                                  \
     } while (0)
 
 #define PVT_END() return pvt_failed ? 1 : 0

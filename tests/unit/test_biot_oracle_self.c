@@ -55,11 +55,11 @@ static double green_diff(const oracle_sol *o, double complex A[4][4], double com
     oracle_scales(o, rs, cs);
     for (int j = 0; j < nj; j++) {
         double cm = 0;
-        for (int i = 0; i < ni; i++) cm = fmax(cm, fmax(cabs(A[i][j]), cabs(B[i][j])) * rs[i] * cs[j]);
-        if (!(cm > 1e-290)) continue;
+        for (int i = 0; i < ni; i++) cm = pvt_max(cm, pvt_max(cabs(A[i][j]), cabs(B[i][j])) * rs[i] * cs[j]);
+        if (cm <= 1e-290) continue; /* a NaN scale falls through: the errors become NaN */
         for (int i = 0; i < ni; i++) {
             double e = cabs(A[i][j] - B[i][j]) * rs[i] * cs[j] / cm;
-            if (!(e <= worst)) {
+            if (pvt_worse(e, worst)) {
                 worst = e;
                 if (wi) *wi = i, *wj = j;
             }
@@ -114,8 +114,8 @@ static void test_dispersion_numbers(void)
                                d22 = l * f.M - f.beta;
                 double complex det = d11 * d22 - d12 * d12, poly = a * l * l - b * l + c;
                 double sc = cabs(a * l * l) + cabs(b * l) + cabs(c);
-                wexp = fmax(wexp, cabs(det - poly) / sc);
-                if (r < 2) wroot = fmax(wroot, cabs(poly) / sc);
+                wexp = pvt_max(wexp, cabs(det - poly) / sc);
+                if (r < 2) wroot = pvt_max(wroot, cabs(poly) / sc);
             }
             if (ww > 0)
                 for (int r = 0; r < 3; r++) bad_sign += !(cimag(oracle_wavenumber(L2[r])) > 0);
@@ -157,16 +157,16 @@ static void test_eigenvalues(void)
                     for (int c = 0; c < o.nm; c++) {
                         if (used[c]) continue;
                         double d = cabs(o.lam[c] * o.lam[c] - ref[r]);
-                        if (d < bd) bd = d, best = c;
+                        if (best < 0 || d < bd) bd = d, best = c; /* a NaN distance still picks one */
                     }
                     used[best] = 1;
                     double complex gl = -o.lam[best];
                     double e;
                     int prop = !(fabs(creal(g)) > 1e-9 * cabs(g));
-                    if (!prop) e = cabs(gl - g) / fmax(cabs(g), sqrt(k2));
+                    if (!prop) e = cabs(gl - g) / pvt_max(cabs(g), sqrt(k2));
                     else /* undamped, propagating: the radiating sign, Im(gamma) sgn w < 0 */
-                        e = cabs(gl * gl - ref[r]) / fmax(cabs(ref[r]), k2), badsign += !(cimag(gl) * w < 0);
-                    if (e > worst) {
+                        e = cabs(gl * gl - ref[r]) / pvt_max(cabs(ref[r]), k2), badsign += !(cimag(gl) * w < 0);
+                    if (pvt_worse(e, worst)) {
                         worst = e;
                         snprintf(where, sizeof where, "f=%g Hz k=(%g,%g)k_s wave %d", freqs[fi], kq[ki][0], kq[ki][1], r);
                     }
@@ -201,10 +201,10 @@ static double mode_residual(const oracle_sol *o, int c)
     const double complex mu = f->mu, la = f->lambda;
     const double al = f->alpha, M = f->M;
     /* scales of the mode: stress-like and force-like */
-    double gm = fmax(cabs(lm), hypot(q, p)), umax = 0, smax = 0;
-    for (int i = 0; i < 3; i++) umax = fmax(umax, cabs(u[i]));
-    for (int i = 3; i < 7; i++) smax = fmax(smax, cabs(v[i]));
-    double ss = fmax(smax, cabs(mu) * gm * umax), fs = ss * gm;
+    double gm = pvt_max(cabs(lm), hypot(q, p)), umax = 0, smax = 0;
+    for (int i = 0; i < 3; i++) umax = pvt_max(umax, cabs(u[i]));
+    for (int i = 3; i < 7; i++) smax = pvt_max(smax, cabs(v[i]));
+    double ss = pvt_max(smax, cabs(mu) * gm * umax), fs = ss * gm;
     double r[16];
     int nr = 0;
     /* constitutive law */
@@ -213,8 +213,8 @@ static double mode_residual(const oracle_sol *o, int c)
     r[nr++] = cabs(v[6] - (la * du + 2.0 * mu * lm * u[2] - al * pf)) / ss;
     double fsS = fs, fsF = fs;
     for (int i = 0; i < 3; i++) {
-        fsS = fmax(fsS, fmax(cabs(mu * lap * u[i]), cabs((la + al * al * M + mu) * g[i] * du)));
-        fsF = fmax(fsF, fmax(cabs(al * M * g[i] * du), cabs(M * g[i] * dw)));
+        fsS = pvt_max(fsS, pvt_max(cabs(mu * lap * u[i]), cabs((la + al * al * M + mu) * g[i] * du)));
+        fsF = pvt_max(fsF, pvt_max(cabs(al * M * g[i] * du), cabs(M * g[i] * dw)));
     }
     for (int i = 0; i < 3; i++) {
         /* (S): mu lap u + (la + a^2 M + mu) grad div u + a M grad div w + w^2 (rho u + rho_f w) = 0 */
@@ -225,9 +225,9 @@ static double mode_residual(const oracle_sol *o, int c)
             r[nr++] = cabs(al * M * g[i] * du + M * g[i] * dw + w2 * f->rho_f * u[i] + f->beta * wv[i]) / fsF;
     }
     if (!f->elastic) /* (P) */
-        r[nr++] = cabs(pf + M * (al * du + dw)) / fmax(ss, fmax(cabs(M * al * du), cabs(M * dw)));
+        r[nr++] = cabs(pf + M * (al * du + dw)) / pvt_max(ss, pvt_max(cabs(M * al * du), cabs(M * dw)));
     double worst = 0;
-    for (int i = 0; i < nr; i++) worst = fmax(worst, r[i]);
+    for (int i = 0; i < nr; i++) worst = pvt_max(worst, r[i]);
     return worst;
 }
 
@@ -246,10 +246,10 @@ static double col_resid(double complex X[8][4], double complex Y[8][4], double c
     for (int j = 0; j < nin; j++) {
         double sc = 0, e = 0;
         for (int i = 0; i < 8; i++) {
-            sc = fmax(sc, cabs(Y[i][j]) + kh * cabs(Z[i][j]));
-            e = fmax(e, cabs(X[i][j] - Y[i][j]));
+            sc = pvt_max(sc, cabs(Y[i][j]) + kh * cabs(Z[i][j]));
+            e = pvt_max(e, cabs(X[i][j] - Y[i][j]));
         }
-        if (sc > 1e-290) worst = fmax(worst, e / sc);
+        if (!(sc <= 1e-290)) worst = pvt_max(worst, e / sc); /* NaN included */
     }
     return worst;
 }
@@ -283,11 +283,11 @@ static void test_modes_and_residuals(void)
                         continue;
                     }
                     if (o.rcond < minrc || o.vsep < minvs) snprintf(where_c, sizeof where_c, "%s", at);
-                    minrc = fmin(minrc, o.rcond);
-                    minvs = fmin(minvs, o.vsep);
+                    minrc = pvt_min(minrc, o.rcond);
+                    minvs = pvt_min(minvs, o.vsep);
                     for (int c = 0; c < o.nm; c++) {
                         double e = mode_residual(&o, c);
-                        if (!(e <= wm)) wm = e, snprintf(where_m, sizeof where_m, "%s mode %d", at, c);
+                        if (pvt_worse(e, wm)) wm = e, snprintf(where_m, sizeof where_m, "%s mode %d", at, c);
                     }
                     int nin = s->elastic ? 3 : 4;
                     double rs[8], cs[4];
@@ -298,14 +298,14 @@ static void test_modes_and_residuals(void)
                     scaled(&o, S, T);
                     for (int j = 0; j < nin; j++) {
                         double sc = 0;
-                        for (int i = 0; i < 8; i++) sc = fmax(sc, cabs(T[i][j]));
+                        for (int i = 0; i < 8; i++) sc = pvt_max(sc, cabs(T[i][j]));
                         for (int t = 0; t < (s->elastic ? 3 : 4); t++) {
                             int row = t == 0 ? ORC_SXZ : t == 1 ? ORC_SYZ : t == 2 ? ORC_SZZ : hyd == 1 ? ORC_WZ : ORC_PF;
                             double complex in = t < 3 ? -(double)(j == t) : (double)(j == 3);
                             double complex val = (t == 3 && hyd == 2) ? dS[row][j] : S[row][j];
                             double rsc = (t == 3 && hyd == 2) ? rs[row] / o.khat : rs[row];
-                            double e = cabs(val - in) * rsc * cs[j] / fmax(sc, cabs(in) * rsc * cs[j]);
-                            if (!(e <= wb)) wb = e, snprintf(where_b, sizeof where_b, "%s input %d row %d", at, j, t);
+                            double e = cabs(val - in) * rsc * cs[j] / pvt_max(sc, cabs(in) * rsc * cs[j]);
+                            if (pvt_worse(e, wb)) wb = e, snprintf(where_b, sizeof where_b, "%s input %d row %d", at, j, t);
                         }
                     }
                     /* ds/dz = A s: modal derivative against A times the state */
@@ -316,11 +316,11 @@ static void test_modes_and_residuals(void)
                         scaled(&o, dS, dT);
                         scaled(&o, AS, AT);
                         double e = col_resid(AT, dT, T, o.khat, nin);
-                        if (!(e <= wo)) wo = e, snprintf(where_o, sizeof where_o, "%s z=%g", at, depths[zi]);
+                        if (pvt_worse(e, wo)) wo = e, snprintf(where_o, sizeof where_o, "%s z=%g", at, depths[zi]);
                     }
                     /* and by 4th-order finite differences at z0 (step small against the fastest decay) */
                     double lmax = 0;
-                    for (int c = 0; c < o.nm; c++) lmax = fmax(lmax, cabs(o.lam[c]));
+                    for (int c = 0; c < o.nm; c++) lmax = pvt_max(lmax, cabs(o.lam[c]));
                     double z0 = 0.3 / lmax, h = 2e-3 / lmax;
                     double complex P1[8][4], M1[8][4], P2[8][4], M2[8][4], FD[8][4], FT[8][4];
                     oracle_state(&o, z0 + h, P1, 0);
@@ -336,7 +336,7 @@ static void test_modes_and_residuals(void)
                     scaled(&o, FD, FT);
                     scaled(&o, AS, AT);
                     double e = col_resid(AT, FT, T, o.khat, nin);
-                    if (!(e <= wfd)) wfd = e, snprintf(where_fd, sizeof where_fd, "%s", at);
+                    if (pvt_worse(e, wfd)) wfd = e, snprintf(where_fd, sizeof where_fd, "%s", at);
                 }
             char nm[128];
             const char *hn = s->elastic ? "elastic" : hname(hyd);
@@ -424,7 +424,7 @@ static void test_elastic_lamb(void)
                     lamb_green(s, q, p, w, depths[zi], L);
                     int wi = 0, wj = 0;
                     double e = green_diff(&o, G, L, 3, 3, &wi, &wj);
-                    if (!(e <= worst))
+                    if (pvt_worse(e, worst))
                         worst = e, snprintf(where, sizeof where, "f=%g k=(%g,%g)k_s z=%g G[%d][%d]", freqs[fi], kq[ki][0],
                                             kq[ki][1], depths[zi], wi, wj);
                 }
@@ -463,7 +463,7 @@ static void test_symmetries(void)
                         for (int i = 0; i < 4; i++)
                             for (int j = 0; j < 4; j++) Gc[i][j] = conj(S[i][j]);
                         double e = green_diff(&o, G, Gc, n, n, 0, 0);
-                        if (!(e <= wconj))
+                        if (pvt_worse(e, wconj))
                             wconj = e, snprintf(wc, sizeof wc, "%s f=%g k=(%g,%g)k_s z=%g", hname(hyd), freqs[fi],
                                                 kq[ki][0], kq[ki][1], depths[zi]);
                         if (k == 0) continue;
@@ -480,7 +480,7 @@ static void test_symmetries(void)
                                     for (int m = 0; m < 4; m++) R[i][j] += Rm[i][l] * Gr[l][m] * Rm[j][m];
                             }
                         e = green_diff(&o, G, R, n, n, 0, 0);
-                        if (!(e <= wrot))
+                        if (pvt_worse(e, wrot))
                             wrot = e, snprintf(wr, sizeof wr, "%s f=%g k=(%g,%g)k_s z=%g", hname(hyd), freqs[fi],
                                                kq[ki][0], kq[ki][1], depths[zi]);
                     }
@@ -496,7 +496,7 @@ static void test_symmetries(void)
                         for (int i = 0; i < 4; i++)
                             for (int j = 0; j < 4; j++) G0[i][j] = S0[i][j], Ge[i][j] = Se[i][j];
                         double e = green_diff(&o, G0, Ge, n, n, 0, 0);
-                        if (!(e <= wk0)) wk0 = e, snprintf(wk, sizeof wk, "%s f=%g", hname(hyd), freqs[fi]);
+                        if (pvt_worse(e, wk0)) wk0 = e, snprintf(wk, sizeof wk, "%s f=%g", hname(hyd), freqs[fi]);
                     }
                 }
         char nm[96];
@@ -537,7 +537,7 @@ static void test_elastic_limit(void)
                 for (int i = 0; i < 4; i++)
                     for (int j = 0; j < 4; j++) E[i][j] = S[i][j];
                 double e = green_diff(&oe, G, E, 3, 3, 0, 0);
-                if (!(e <= worst)) worst = e, snprintf(where, sizeof where, "f=%g k=(%g,%g)k_s", freqs[fi], kq[ki][0], kq[ki][1]);
+                if (pvt_worse(e, worst)) worst = e, snprintf(where, sizeof where, "f=%g k=(%g,%g)k_s", freqs[fi], kq[ki][0], kq[ki][1]);
             }
         char nm[96];
         snprintf(nm, sizeof nm, "elastic-limit/%s/biot-with-vanishing-fluid", hname(hyd));

@@ -193,10 +193,10 @@ int main(int argc, char **argv)
     pv_frame f;
     long n = 0, bad = 0;
     while (pv_read(rd, &f, &err) == 1) {
-        double q;
-        pv_meta_get_double(&f.meta, "q", &q);
+        double q = NAN;
         double complex *v = f.data;
-        if (f.count != 8 || cabs(v[2] - 3 * model(&sy, q)) > 1e-15 || cabs(v[3 + 4] - 4 * 1.25 * model(&sy, q)) > 1e-15)
+        if (pv_meta_get_double(&f.meta, "q", &q) || f.count != 8 || pvt_bad(cabs(v[2] - 3 * model(&sy, q)), 1e-15) ||
+            pvt_bad(cabs(v[3 + 4] - 4 * 1.25 * model(&sy, q)), 1e-15))
             bad++;
         pv_frame_free(&f);
         n++;

@@ -168,8 +168,8 @@ static void test_assembled_equations(void)
                 double complex cu = 0;
                 for (size_t j = 0; j < N; j++) cu += r.C[i * N + j] * r.Tg[j];
                 double nrm = pv_mode_norm(c, m, S.E.a);
-                worst_b = fmax(worst_b, cabs(nrm * r.ub[i] - cu));
-                sb = fmax(sb, cabs(nrm * r.ub[i]));
+                worst_b = pvt_max(worst_b, cabs(nrm * r.ub[i] - cu));
+                sb = pvt_max(sb, cabs(nrm * r.ub[i]));
                 double complex tt = 0;
                 for (int c2 = 0; c2 < 3; c2++)
                     tt += K[m][c][c2] * r.ut[(size_t)c2 * M + m] + K[m][c][3 + c2] * r.ub[(size_t)c2 * M + m];
@@ -177,8 +177,8 @@ static void test_assembled_equations(void)
                 for (int mi = 0; mi < M; mi++) lhs += KT[i * N + (size_t)c * M + mi] * r.ut[(size_t)c * M + mi];
                 for (int fi = 0; fi < nI; fi++)
                     if (pv_mortar_comp(fi, np, nr) == c) rhs += B[(size_t)fi * M + m] * lam[fi];
-                worst_t = fmax(worst_t, cabs(lhs - rhs));
-                st = fmax(st, cabs(rhs));
+                worst_t = pvt_max(worst_t, cabs(lhs - rhs));
+                st = pvt_max(st, cabs(rhs));
             }
         char name[64];
         snprintf(name, sizeof name, "base-continuity-after-solve%s", sfx);
@@ -206,7 +206,7 @@ static void test_assembled_equations(void)
                 else if (fi == np) s3 = M_PI * S.E.track.c * r.o.rail_x;
                 else if (fi == np + nr) s3 = M_PI * S.E.track.c * r.o.rail_y;
                 double scale = cabs(s1) + cabs(s2) + cabs(s3);
-                worst_c = fmax(worst_c, cabs(s1 + s2 - s3) / (scale > 0 ? scale : 1));
+                worst_c = pvt_max(worst_c, cabs(s1 + s2 - s3) / (scale > 0 ? scale : 1));
             }
             CHECK("mortar-contact-conditions-after-solve", worst_c < 1e-10, "worst relative residual %.3g", worst_c);
             /* plate: Kp w + E^T l = F; rail feet: k U + pi c l_0 = 0 */
@@ -214,7 +214,7 @@ static void test_assembled_equations(void)
             for (int i = 0; i < np; i++) {
                 double complex s1 = 0;
                 for (int j = 0; j < np; j++) s1 += Kp[i * np + j] * r.o.wp[j] + Ep[j * np + i] * lam[j];
-                worst_p = fmax(worst_p, cabs(s1 - Fp[i]));
+                worst_p = pvt_max(worst_p, cabs(s1 - Fp[i]));
             }
             CHECK("mortar-plate-equation-after-solve", worst_p < 1e-10 * fabs(Fp[0]), "residual %.3g of %.3g", worst_p,
                   fabs(Fp[0]));
@@ -269,7 +269,7 @@ static void test_thin_embankment(void)
             double L = sin(p * b) / (p * b);
             direct += G[PV_UZ][PV_TZ] * L * cexp(I * p * y) * h / (2 * M_PI);
         }
-        worst = fmax(worst, cabs(r.rec[k][PV_UZ] - direct) / cabs(direct));
+        worst = pvt_max(worst, cabs(r.rec[k][PV_UZ] - direct) / cabs(direct));
         printf("# thin embankment, y=%g: coupled %.6g%+.6gi, direct %.6g%+.6gi\n", y, creal(r.rec[k][2]),
                cimag(r.rec[k][2]), creal(direct), cimag(direct));
     }
@@ -425,18 +425,18 @@ static void test_symmetry(void)
         for (int k = 0; k < 3; k++)
             for (int i = 0; i < 4; i++)
                 if (i != PV_UX)
-                    worst = fmax(worst, cabs(rm.rec[k][i] - conj(rp.rec[k][i])) / (cabs(rp.rec[k][i]) + 1e-300));
+                    worst = pvt_max(worst, cabs(rm.rec[k][i] - conj(rp.rec[k][i])) / (cabs(rp.rec[k][i]) + 1e-300));
                 else /* u_x too (w = qV changes sign with q), though it vanishes at y = 0 */
-                    worst_x = fmax(worst_x, cabs(rm.rec[k][i] - conj(rp.rec[k][i])) /
-                                                (fmax(cabs(rp.rec[k][i]), 1e-3 * cabs(rp.rec[k][PV_UZ])) + 1e-300));
+                    worst_x = pvt_max(worst_x, cabs(rm.rec[k][i] - conj(rp.rec[k][i])) /
+                                                (pvt_max(cabs(rp.rec[k][i]), 1e-3 * cabs(rp.rec[k][PV_UZ])) + 1e-300));
         CHECK(form ? "coupled-reality-symmetry-mortar" : "coupled-reality-symmetry", worst < 1e-9, "worst %.3g",
               worst);
         CHECK(form ? "coupled-reality-symmetry-ux-mortar" : "coupled-reality-symmetry-ux", worst_x < 1e-9,
               "worst %.3g", worst_x);
         /* the rail and the top on the centre line likewise */
         double wt = cabs(rm.o.w_rail - conj(rp.o.w_rail)) / cabs(rp.o.w_rail);
-        wt = fmax(wt, cabs(rm.o.top0[2] - conj(rp.o.top0[2])) / cabs(rp.o.top0[2]));
-        wt = fmax(wt, cabs(rm.o.top0[0] - conj(rp.o.top0[0])) / cabs(rp.o.top0[0]));
+        wt = pvt_max(wt, cabs(rm.o.top0[2] - conj(rp.o.top0[2])) / cabs(rp.o.top0[2]));
+        wt = pvt_max(wt, cabs(rm.o.top0[0] - conj(rp.o.top0[0])) / cabs(rp.o.top0[0]));
         CHECK(form ? "coupled-reality-symmetry-rail-top-mortar" : "coupled-reality-symmetry-rail-top", wt < 1e-9,
               "worst %.3g", wt);
         done(&rp);
@@ -545,13 +545,13 @@ static void test_mortar_functions(void)
     for (int i = 0; i < 3; i++) {
         S.E.track.plate_n = pn[i];
         pv_couple_solve(&S.E, q, w, r.C, 32, &o, &e);
-        worst_p = fmax(worst_p, fmax(cabs(o.w_rail - ref) / cabs(ref), cabs(o.top0[2] - reft) / cabs(reft)));
+        worst_p = pvt_max(worst_p, pvt_max(cabs(o.w_rail - ref) / cabs(ref), cabs(o.top0[2] - reft) / cabs(reft)));
     }
     S.E.track.plate_n = 0;
     for (int i = 0; i < 2; i++) {
         S.E.track.rail_n = rn[i];
         pv_couple_solve(&S.E, q, w, r.C, 32, &o, &e);
-        worst_r = fmax(worst_r, fmax(cabs(o.w_rail - ref) / cabs(ref), cabs(o.top0[2] - reft) / cabs(reft)));
+        worst_r = pvt_max(worst_r, pvt_max(cabs(o.w_rail - ref) / cabs(ref), cabs(o.top0[2] - reft) / cabs(reft)));
     }
     printf("# mortar at q=2, M=32 (np=%d, nr=%d): plate functions 6..16 change rail/top by %.2g, "
            "rail-foot functions 3..8 by %.2g\n", np, nr, worst_p, worst_r);

@@ -50,10 +50,10 @@ static void test_dispersion(void)
         for (int j = 0; j < 2; j++) {
             double complex L = hf.L2[j];
             double complex t1 = (S2 - H * L) * (hf.beta / ps.M - L), t2 = am * am * hf.beta * L;
-            worst = fmax(worst, cabs(t1 - t2) / (cabs(t1) + cabs(t2)));
+            worst = pvt_max(worst, cabs(t1 - t2) / (cabs(t1) + cabs(t2)));
             /* both pore-pressure forms agree on the root */
             double complex pa = (S2 - H * L) / am, pb = ps.M * am * hf.beta * L / (hf.beta - ps.M * L);
-            worst = fmax(worst, cabs(pa - pb) / cabs(pa));
+            worst = pvt_max(worst, cabs(pa - pb) / cabs(pa));
         }
         CHECK_CLOSE("paper-L1-L2-difference", hf.L2[0] - hf.L2[1], hf.dL12, 1e-12, 0);
     }
@@ -93,7 +93,7 @@ static void test_elastic(void)
             pv_hs_green_rotated(&hf, PV_HYD_PERMEABLE, k, 0.0, A, &sh);
             double complex ref = elastic_gzz(hf.mu, hf.L2[0], hf.L2[2], k);
             double err = cabs(A[1][1] - ref) / cabs(ref);
-            if (err > worst) { worst = err; worst_k = k; }
+            if (pvt_worse(err, worst)) { worst = err; worst_k = k; }
         }
     }
     CHECK("elastic-closed-form-Gzz", worst < 1e-11, "worst rel err %.3g at k=%g", worst, worst_k);
@@ -152,7 +152,7 @@ static void test_symmetry(void)
                     for (int a = 0; a < 4; a++)
                         for (int b = 0; b < 4; b++) {
                             double sc = cabs(Gp[a][b]) + 1e-300;
-                            worst = fmax(worst, cabs(Gm[a][b] - conj(Gp[a][b])) / sc);
+                            worst = pvt_max(worst, cabs(Gm[a][b] - conj(Gp[a][b])) / sc);
                         }
                 }
             }
@@ -205,25 +205,25 @@ static void residuals(const pv_soil *s, const pv_hs_freq *hf, int hyd, double k,
              hf->elastic ? 0 : cabs(s->M * am) * thsc, 0}};
         double sc[3] = {0, 0, 0};
         for (int a = 0; a < 3; a++)
-            for (int b = 0; b < 4; b++) sc[a] = fmax(sc[a], lsc[a][b]);
-        double mech = fmax(sc[0], sc[1]) + 1e-300;
+            for (int b = 0; b < 4; b++) sc[a] = pvt_max(sc[a], lsc[a][b]);
+        double mech = pvt_max(sc[0], sc[1]) + 1e-300;
         for (int a = 0; a < 3; a++) {
             double complex sum = r[a][0] + r[a][1] + r[a][2] + r[a][3];
-            *eq = fmax(*eq, cabs(sum) / (a < 2 ? mech : fmax(sc[2], 1.0)));
+            *eq = pvt_max(*eq, cabs(sum) / (a < 2 ? mech : pvt_max(sc[2], 1.0)));
         }
         if (z == 0.0) {
             /* sigma_rz = mu (u_r' + i k u_z) = -t_r ; sigma_zz = lambda theta + 2 mu u_z' - alpha p = -t_z */
             double complex srz = mu * (ur1 + ik * uz), szz = lam * thv + 2 * mu * uz1 - (hf->elastic ? 0 : s->alpha) * pf;
             double scale = cabs(mu * ur1) + cabs(mu * k * uz) + cabs(lam * thv) + cabs(mu * uz1) + cabs(pf) + 1e-300;
             double want_rz = j == 0 ? -1 : 0, want_zz = j == 1 ? -1 : 0;
-            *bc = fmax(*bc, cabs(srz - want_rz) / fmax(scale, 1));
-            *bc = fmax(*bc, cabs(szz - want_zz) / fmax(scale, 1));
+            *bc = pvt_max(*bc, cabs(srz - want_rz) / pvt_max(scale, 1));
+            *bc = pvt_max(*bc, cabs(szz - want_zz) / pvt_max(scale, 1));
             if (!hf->elastic) {
                 double complex wz = pf1 / hf->beta - th * uz;
                 double complex hv = hyd == PV_HYD_PERMEABLE ? pf : hyd == PV_HYD_IMPERMEABLE ? wz : pf1;
                 double hs = hyd == PV_HYD_PERMEABLE ? cabs(pf) : hyd == PV_HYD_IMPERMEABLE ? cabs(pf1 / hf->beta) + cabs(th * uz) : cabs(pf1);
                 double want = j == 2 ? 1 : 0;
-                *bc = fmax(*bc, cabs(hv - want) / fmax(hs, 1));
+                *bc = pvt_max(*bc, cabs(hv - want) / pvt_max(hs, 1));
             }
         }
     }
@@ -247,14 +247,15 @@ static void test_residuals(void)
                     /* Past k ~ 30 |L|max the residual sums themselves cancel (the test's
                      * conditioning, not the solution's): the forward-error test
                      * below covers that range. */
-                    double kmax = 30 * sqrt(fmax(cabs(hf.L2[2]), cabs(hf.L2[1])));
+                    double kmax = 30 * sqrt(pvt_max(cabs(hf.L2[2]), cabs(hf.L2[1])));
+                    if (!isfinite(kmax)) weq = NAN; /* no k loop would run: fail, not pass */
                     for (double k = 0; k < kmax; k = k ? k * 2.9 : 1e-4) {
                         double zs[] = {0.0, 0.37, 4.0};
                         for (int iz = 0; iz < 3; iz++) {
                             double eq, bc;
                             residuals(&s, &hf, hyd, k, zs[iz], &eq, &bc);
-                            if (eq > weq) { weq = eq; wk = k; ww = f; wwhat = zs[iz] == 0 ? "z=0" : "z>0"; }
-                            wbc = fmax(wbc, bc);
+                            if (pvt_worse(eq, weq)) { weq = eq; wk = k; ww = f; wwhat = zs[iz] == 0 ? "z=0" : "z>0"; }
+                            wbc = pvt_max(wbc, bc);
                         }
                     }
                 }
@@ -355,11 +356,11 @@ static void test_stability(void)
                     /* displacements relative to the column's largest displacement;
                      * pore pressure (Pa per unit input) to an absolute 1e-13 */
                     for (int c = 0; c < 3; c++) {
-                        double colmax = fmax(qabs(R[0][c]), qabs(R[1][c]));
+                        double colmax = pvt_max(qabs(R[0][c]), qabs(R[1][c]));
                         for (int r = 0; r < 3; r++) {
                             double d = qabs(qsub(qmk(A[r][c]), R[r][c]));
-                            double err = r < 2 ? d / colmax : d / fmax(qabs(R[2][c]), 0.1);
-                            if (err > worst) { worst = err; wk = k / ks; wf = fs[i]; }
+                            double err = r < 2 ? d / colmax : d / pvt_max(qabs(R[2][c]), 0.1);
+                            if (pvt_worse(err, worst)) { worst = err; wk = k / ks; wf = fs[i]; }
                         }
                     }
                 }
@@ -392,14 +393,14 @@ static void test_static_closed_form(void)
                  * (impermeable: a static relative displacement needs no pressure) */
                 int ncol = hyd == PV_HYD_IMPERMEABLE ? 2 : 3;
                 for (int j = 0; j < ncol; j++) {
-                    double su = fmax(cabs(Aw[0][j]), cabs(Aw[1][j])), sp = fmax(cabs(Aw[2][j]), 1e-3 * (j == 2));
+                    double su = pvt_max(cabs(Aw[0][j]), cabs(Aw[1][j])), sp = pvt_max(cabs(Aw[2][j]), 1e-3 * (j == 2));
                     for (int i = 0; i < 3; i++) {
-                        double sc = i < 2 ? su : fmax(sp, 1e-300);
+                        double sc = i < 2 ? su : pvt_max(sp, 1e-300);
                         if (i == 2 && j < 2) sc = 1.0; /* drained: p per unit traction -> 0 */
-                        worst = fmax(worst, cabs(A0[i][j] - Aw[i][j]) / sc);
+                        worst = pvt_max(worst, cabs(A0[i][j] - Aw[i][j]) / sc);
                     }
                 }
-                worst = fmax(worst, cabs(s0 - sw) / cabs(sw));
+                worst = pvt_max(worst, cabs(s0 - sw) / cabs(sw));
                 /* static Navier: mu lap u + (lambda + mu) grad theta - alpha grad p = 0, lap p = 0 */
                 double complex A1[3][3], A2[3][3], t;
                 pv_hs_green_rotated_deriv(&h0, hyd, k, z, 1, A1, &t);
@@ -411,15 +412,15 @@ static void test_static_closed_form(void)
                     double complex r2 = mu * (A2[1][j] - k * k * A0[1][j]) + (lam + mu) * th1 - s.alpha * A1[2][j];
                     double complex r3 = A2[2][j] - k * k * A0[2][j];
                     double sc = cabs(mu) * k * k * (cabs(A0[0][j]) + cabs(A0[1][j])) + k * cabs(A0[2][j]) + 1e-300;
-                    wres = fmax(wres, (cabs(r1) + cabs(r2)) / sc);
-                    wres = fmax(wres, cabs(r3) / (k * k * cabs(A0[2][j]) + 1e-300));
+                    wres = pvt_max(wres, (cabs(r1) + cabs(r2)) / sc);
+                    wres = pvt_max(wres, cabs(r3) / (k * k * cabs(A0[2][j]) + 1e-300));
                     if (z == 0) {
                         double complex srz = mu * (A1[0][j] + ik * A0[1][j]);
                         double complex szz = lam * th + 2 * mu * A1[1][j] - s.alpha * A0[2][j];
                         double complex want_rz = j == 0 ? -1 : 0, want_zz = j == 1 ? -1 : 0;
-                        wres = fmax(wres, cabs(srz - want_rz) + cabs(szz - want_zz));
-                        if (j == 2 && hyd == PV_HYD_PERMEABLE) wres = fmax(wres, cabs(A0[2][2] - 1));
-                        if (j == 2 && hyd == PV_HYD_DPDZ) wres = fmax(wres, cabs(A1[2][2] - 1));
+                        wres = pvt_max(wres, cabs(srz - want_rz) + cabs(szz - want_zz));
+                        if (j == 2 && hyd == PV_HYD_PERMEABLE) wres = pvt_max(wres, cabs(A0[2][2] - 1));
+                        if (j == 2 && hyd == PV_HYD_DPDZ) wres = pvt_max(wres, cabs(A1[2][2] - 1));
                     }
                 }
             }
@@ -460,8 +461,8 @@ static void test_energy_sign(void)
                             double scale = cabs(A[0][0]) + cabs(A[1][1]);
                             double viol = sg > 0 ? -lmin : lmax; /* must be >= 0 (w > 0) or <= 0 */
                             double vsh = sg > 0 ? -cimag(sh) : cimag(sh);
-                            worst = fmax(worst, fmax(viol, vsh * scale / cabs(sh)) / scale);
-                            if (viol > 1e-12 * scale || vsh > 1e-12 * cabs(sh)) bad++;
+                            worst = pvt_max(worst, pvt_max(viol, vsh * scale / cabs(sh)) / scale);
+                            if (pvt_bad(viol, 1e-12 * scale) || pvt_bad(vsh, 1e-12 * cabs(sh))) bad++;
                         }
                     }
                 }
@@ -487,9 +488,9 @@ static void test_fluidless_limit(void)
                 double complex Af[3][3], Ae[3][3], sf, se;
                 pv_hs_green_rotated(&hf, hyd, k, 0.0, Af, &sf);
                 pv_hs_green_rotated(&he, hyd, k, 0.0, Ae, &se);
-                double sc = fmax(cabs(Ae[0][0]), cabs(Ae[1][1]));
+                double sc = pvt_max(cabs(Ae[0][0]), cabs(Ae[1][1]));
                 for (int i = 0; i < 2; i++)
-                    for (int j = 0; j < 2; j++) worst = fmax(worst, cabs(Af[i][j] - Ae[i][j]) / sc);
+                    for (int j = 0; j < 2; j++) worst = pvt_max(worst, cabs(Af[i][j] - Ae[i][j]) / sc);
             }
         }
     CHECK("paper-fluidless-equals-elastic", worst < 1e-5, "worst rel diff %.3g", worst);

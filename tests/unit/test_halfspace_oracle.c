@@ -91,13 +91,13 @@ static double colscale(const oracle_sol *o, double z, double complex S[8][4], in
     double complex S0[8][4];
     oracle_scales(o, rs, cs);
     oracle_state(o, 0, S0, 0);
-    for (int c = 0; c < o->nm; c++) dec = fmax(dec, exp(creal(o->lam[c]) * z));
+    for (int c = 0; c < o->nm; c++) dec = pvt_max(dec, exp(creal(o->lam[c]) * z));
     for (int i = 0; i < n; i++) {
         int r = rows[i];
-        cm = fmax(cm, cabs(S[r][j]) * rs[r] * cs[j]);
-        c0 = fmax(c0, cabs(S0[r][j]) * rs[r] * cs[j]);
+        cm = pvt_max(cm, cabs(S[r][j]) * rs[r] * cs[j]);
+        c0 = pvt_max(c0, cabs(S0[r][j]) * rs[r] * cs[j]);
     }
-    return fmax(fmax(cm, ATOL / TOL * c0 * dec), 1e-300);
+    return pvt_max(pvt_max(cm, ATOL / TOL * c0 * dec), 1e-300);
 }
 
 /* worst dimensionless error of G against the oracle state S (depth z) over
@@ -112,7 +112,7 @@ static double compare(const oracle_sol *o, double z, double complex S[8][4], dou
         double cm = colscale(o, z, S, j, rows, n);
         for (int i = 0; i < n; i++) {
             double e = cabs(G[i][j] - S[i][j]) * rs[i] * cs[j] / cm;
-            if (!(e <= worst)) worst = e, *wi = i, *wj = j;
+            if (pvt_worse(e, worst)) worst = e, *wi = i, *wj = j;
         }
     }
     return worst;
@@ -155,7 +155,7 @@ static void test_green(void)
                             pv_hs_green(&hf, (pv_hydraulic)hyd, q, p, depths[zi], G);
                             int wi = 0, wj = 0;
                             double e = compare(&o, depths[zi], S, G, n, &wi, &wj);
-                            if (!(e <= worst)) {
+                            if (pvt_worse(e, worst)) {
                                 worst = e;
                                 snprintf(where, sizeof where,
                                          "%s(q,p)=(%.4g,%.4g)/m z=%g G[%s][%s]: closed %.10g%+.10gi, oracle %.10g%+.10gi",
@@ -164,8 +164,8 @@ static void test_green(void)
                             }
                             if (el) /* no fluid: the p_f row and the h column must vanish */
                                 for (int t = 0; t < 4; t++) {
-                                    fluid = fmax(fluid, cabs(G[3][t]));
-                                    fluid = fmax(fluid, cabs(G[t][3]));
+                                    fluid = pvt_max(fluid, cabs(G[3][t]));
+                                    fluid = pvt_max(fluid, cabs(G[t][3]));
                                 }
                         }
                     }
@@ -221,13 +221,13 @@ static void test_rotated(void)
                             double cm = colscale(&o, depths[zi], S, idx[j], idx, n);
                             for (int i = 0; i < n; i++) {
                                 double e = cabs(A[i][j] - S[idx[i]][idx[j]]) * rs[idx[i]] * cs[idx[j]] / cm;
-                                if (!(e <= worst))
+                                if (pvt_worse(e, worst))
                                     worst = e, snprintf(where, sizeof where, "f=%g k=%gk_S z=%g A[%d][%d]", freqs[fi],
                                                         kr[ki], depths[zi], i, j);
                             }
                         }
-                        double e = cabs(sh - S[1][1]) / fmax(cabs(S[1][1]), 1e-290);
-                        if (!(e <= worst))
+                        double e = cabs(sh - S[1][1]) / pvt_max(cabs(S[1][1]), 1e-290);
+                        if (pvt_worse(e, worst))
                             worst = e, snprintf(where, sizeof where, "f=%g k=%gk_S z=%g SH", freqs[fi], kr[ki], depths[zi]);
                     }
                 }
@@ -272,7 +272,7 @@ static void test_conjugate(void)
                         for (int j = 0; j < 4; j++) S[i][j] = conj(Gm[i][j]);
                     int wi = 0, wj = 0;
                     double e = compare(&o, 0.5, S, G, ps->elastic ? 3 : 4, &wi, &wj);
-                    if (!(e <= worst))
+                    if (pvt_worse(e, worst))
                         worst = e, snprintf(where, sizeof where, "%s f=%g k=(%g,%g)k_S G[%s][%s]", hname(hyd), freqs[fi],
                                             kq_rel[ki][0], kq_rel[ki][1], comp[wi], input[wj]);
                 }

@@ -44,10 +44,10 @@ static double run(size_t nq, size_t pad, double dq, double V, double Om, int k, 
     double e = 0, mx = 0, im = 0, ab = 0;
     for (size_t j = 0; j < pv_ifft_len(p); j++) {
         double complex w = want(pv_ifft_t(p, j), wp);
-        e = fmax(e, cabs(out[j] - w));
-        mx = fmax(mx, cabs(w));
-        im = fmax(im, fabs(cimag(out[j])));
-        ab = fmax(ab, cabs(out[j]));
+        e = pvt_max(e, cabs(out[j] - w));
+        mx = pvt_max(mx, cabs(w));
+        im = pvt_max(im, fabs(cimag(out[j])));
+        ab = pvt_max(ab, cabs(out[j]));
     }
     if (imag_resid)
         *imag_resid = im / ab;
@@ -116,8 +116,8 @@ int main(void)
         pv_ifft_apply(p, L, 1, 0, 0, out);
         double asym = 0, mx = 0;
         for (size_t j = 1; j < N; j++) {
-            asym = fmax(asym, fabs(creal(out[j]) - creal(out[N - j])));
-            mx = fmax(mx, fabs(creal(out[j])));
+            asym = pvt_max(asym, fabs(creal(out[j]) - creal(out[N - j])));
+            mx = pvt_max(mx, fabs(creal(out[j])));
         }
         CHECK("even-H-symmetric", asym < 1e-13 * mx, "asymmetry %.3g of %.3g", asym, mx);
         CHECK_CLOSE("t-axis", pv_ifft_t(p, N / 2), 0.0, 0, 1e-15);
@@ -134,7 +134,7 @@ int main(void)
         pv_ifft_apply(p, L, 1, 0, 0, o3);
         double anti = 0;
         for (size_t j = 0; j < n; j++)
-            anti = fmax(anti, cabs(o3[j] + o2[j]));
+            anti = pvt_max(anti, cabs(o3[j] + o2[j]));
         CHECK("anti-periodic", anti < 1e-12 * cabs(o2[0]), "|c(t+T) + c(t)| = %.3g", anti);
         pv_ifft_free(p);
         free(o2);

@@ -15,7 +15,7 @@ static double maxabs6(const cmat6 A)
 {
     double m = 0;
     for (int i = 0; i < 6; i++)
-        for (int j = 0; j < 6; j++) m = fmax(m, cabs(A[i][j]));
+        for (int j = 0; j < 6; j++) m = pvt_max(m, cabs(A[i][j]));
     return m;
 }
 
@@ -24,7 +24,7 @@ static double relerr6(const cmat6 A, const cmat6 B)
 {
     double m = 0;
     for (int i = 0; i < 6; i++)
-        for (int j = 0; j < 6; j++) m = fmax(m, cabs(A[i][j] - B[i][j]));
+        for (int j = 0; j < 6; j++) m = pvt_max(m, cabs(A[i][j] - B[i][j]));
     return m / maxabs6(B);
 }
 
@@ -428,7 +428,7 @@ static void test_reference(void)
             }
             ref_stiffness(&cases[i].L, cases[i].q, cases[i].pm, cases[i].w, R);
             double r = relerr6(K, R);
-            if (!(r <= worst)) worst = r;
+            worst = pvt_max(worst, r);
             n++;
         }
         char name[64];
@@ -458,7 +458,7 @@ static void test_reference(void)
         }
         ref_stiffness(&L, q, pm, w, R);
         double r = relerr6(K, R);
-        if (!(r <= worst)) worst = r;
+        worst = pvt_max(worst, r);
     }
     CHECK("binary128-reference-random", nbad == 0 && worst < 1e-11,
           "worst relative error %.3g over %d cases, %d failures", worst, ncase, nbad);
@@ -515,14 +515,14 @@ static void test_residuals(void)
                 double complex sum = 0;
                 double mag = 0;
                 for (int j = 0; j < 4; j++) sum += t3[r][j], mag += cabs(t3[r][j]);
-                if (mag > 0) worst_nav = fmax(worst_nav, cabs(sum) / mag);
+                if (mag != 0) worst_nav = pvt_max(worst_nav, cabs(sum) / mag);
             }
             double complex tr[3][3] = {{s0[3], mu * s1[0], mu * I * q * W},
                                        {s0[4], mu * s1[1], -mu * p * W},
                                        {s0[5], lam * (I * q * U + p * V), (lam + 2 * mu) * s1[2]}};
             for (int r = 0; r < 3; r++) {
                 double mag = cabs(tr[r][0]) + cabs(tr[r][1]) + cabs(tr[r][2]);
-                if (mag > 0) worst_tr = fmax(worst_tr, cabs(tr[r][0] - tr[r][1] - tr[r][2]) / mag);
+                if (mag != 0) worst_tr = pvt_max(worst_tr, cabs(tr[r][0] - tr[r][1] - tr[r][2]) / mag);
             }
         }
         /* the analytic derivative is the derivative of pv_layer_field (6th-order differences) */
@@ -536,11 +536,11 @@ static void test_residuals(void)
             for (int i = 0; i < 6; i++) {
                 double complex fd = (-f[0][i] + 9 * f[1][i] - 45 * f[2][i] + 45 * f[4][i] - 9 * f[5][i] + f[6][i]) /
                                     (60 * hs);
-                err = fmax(err, cabs(fd - s1[i]) / (i < 3 ? 1 : cabs(mu)));
-                scale = fmax(scale, cabs(s1[i]) / (i < 3 ? 1 : cabs(mu)));
+                err = pvt_max(err, cabs(fd - s1[i]) / (i < 3 ? 1 : cabs(mu)));
+                scale = pvt_max(scale, cabs(s1[i]) / (i < 3 ? 1 : cabs(mu)));
             }
             ok &= okf;
-            worst_fd = fmax(worst_fd, err / scale);
+            worst_fd = pvt_max(worst_fd, err == 0 ? 0 : err / scale); /* q d = 8000: the field underflows to 0 */
         }
     }
     CHECK("navier-residual", ok && worst_nav < 1e-12, "worst residual/terms %.3g", worst_nav);
@@ -562,9 +562,9 @@ static void test_residuals(void)
         }
         double sn = sin(p * a_e);
         double scale = cabs(s[0]) + cabs(s[1]) + cabs(s[2]);
-        worst_side = fmax(worst_side, cabs(s[1] * sn) / scale);
-        worst_side = fmax(worst_side, cabs(-p * s[0] * sn) / (scale * (p + 1)));
-        worst_side = fmax(worst_side, cabs(-p * s[2] * sn) / (scale * (p + 1)));
+        worst_side = pvt_max(worst_side, cabs(s[1] * sn) / scale);
+        worst_side = pvt_max(worst_side, cabs(-p * s[0] * sn) / (scale * (p + 1)));
+        worst_side = pvt_max(worst_side, cabs(-p * s[2] * sn) / (scale * (p + 1)));
     }
     CHECK("side-conditions-at-a_e", ok && worst_side < 1e-14, "worst %.3g", worst_side);
 }
@@ -598,11 +598,11 @@ static void test_faces(void)
         double tscale = 0;
         for (int i = 0; i < 6; i++) {
             t[i] = 0;
-            for (int j = 0; j < 6; j++) t[i] += K[i][j] * u[j], tscale = fmax(tscale, cabs(K[i][j] * u[j]));
+            for (int j = 0; j < 6; j++) t[i] += K[i][j] * u[j], tscale = pvt_max(tscale, cabs(K[i][j] * u[j]));
         }
         for (int i = 0; i < 3; i++) {
-            wu = fmax(wu, fmax(cabs(st[i] - ut[i]), cabs(sb[i] - ub[i])));
-            wt = fmax(wt, fmax(cabs(-st[3 + i] - t[i]), cabs(sb[3 + i] - t[3 + i])) / tscale);
+            wu = pvt_max(wu, pvt_max(cabs(st[i] - ut[i]), cabs(sb[i] - ub[i])));
+            wt = pvt_max(wt, pvt_max(cabs(-st[3 + i] - t[i]), cabs(sb[3 + i] - t[3 + i])) / tscale);
         }
     }
     CHECK("faces-reproduce-displacements", ok && wu < 1e-13, "worst %.3g", wu);
@@ -629,11 +629,11 @@ static void test_faces(void)
             ok &= pv_layer_field(L, cf[c].q, cf[c].pm, cf[c].w, ut, ub, z, s[iz], &e) == 0;
             ref_field(L, cf[c].q, cf[c].pm, cf[c].w, ut, ub, z, r[iz]);
             for (int i = 0; i < 3; i++) {
-                su = fmax(su, cabs(r[iz][i])), stt = fmax(stt, cabs(r[iz][3 + i]));
-                eu = fmax(eu, cabs(s[iz][i] - r[iz][i])), et = fmax(et, cabs(s[iz][3 + i] - r[iz][3 + i]));
+                su = pvt_max(su, cabs(r[iz][i])), stt = pvt_max(stt, cabs(r[iz][3 + i]));
+                eu = pvt_max(eu, cabs(s[iz][i] - r[iz][i])), et = pvt_max(et, cabs(s[iz][3 + i] - r[iz][3 + i]));
             }
         }
-        wf = fmax(wf, fmax(eu / su, et / stt));
+        wf = pvt_max(wf, pvt_max(eu / su, et / stt));
         if (eu / su > 1e-13 || et / stt > 1e-13) printf("  field case %zu: %.3g %.3g\n", c, eu / su, et / stt);
     }
     CHECK("interior-field-vs-binary128", ok && wf < 1e-13, "worst %.3g (relative to the largest value)", wf);
@@ -682,16 +682,16 @@ static void test_symmetries(void)
         for (int i = 0; i < 6; i++)
             for (int j = 0; j < 6; j++) {
                 /* reciprocity: K_ij s_j^2 = K_ji s_i^2 */
-                wsym = fmax(wsym, cabs(K[i][j] * s2[j] - K[j][i] * s2[i]) / n);
-                wconj = fmax(wconj, cabs(Kc[i][j] - conj(K[i][j])) / n);
-                wpx = fmax(wpx, cabs(Kq[i][j] - Px[i] * K[i][j] * Px[j]) / n);
-                wpy = fmax(wpy, cabs(Kp[i][j] - Py[i] * K[i][j] * Py[j]) / n);
-                wherm = fmax(wherm, cabs(Ku[i][j] - conj(Ku[j][i])) / nu);
+                wsym = pvt_max(wsym, cabs(K[i][j] * s2[j] - K[j][i] * s2[i]) / n);
+                wconj = pvt_max(wconj, cabs(Kc[i][j] - conj(K[i][j])) / n);
+                wpx = pvt_max(wpx, cabs(Kq[i][j] - Px[i] * K[i][j] * Px[j]) / n);
+                wpy = pvt_max(wpy, cabs(Kp[i][j] - Py[i] * K[i][j] * Py[j]) / n);
+                wherm = pvt_max(wherm, cabs(Ku[i][j] - conj(Ku[j][i])) / nu);
             }
         double ev[6];
         antiherm_eigs(K, ev);
-        wdiss = fmax(wdiss, ev[5] / n); /* largest eigenvalue: must be <= 0 */
-        mindiss = fmin(mindiss, ev[0] / n);
+        wdiss = pvt_max(wdiss, ev[5] / n); /* largest eigenvalue: must be <= 0 */
+        mindiss = pvt_min(mindiss, ev[0] / n);
     }
     CHECK("reciprocity-s-scaled-symmetric", ok && wsym < 1e-13, "worst %.3g", wsym);
     CHECK("reality-K(-q,-w)=conj", ok && wconj < 1e-13, "worst %.3g", wconj);
@@ -720,7 +720,7 @@ static void test_limits(void)
         for (int i = 0; i < 6; i++)
             for (int j = 0; j < 6; j++) {
                 double want = (i % 3 == j % 3) ? E[i % 3] / T3.d * ((i < 3) == (j < 3) ? 1 : -1) : 0;
-                worst = fmax(worst, cabs(K[i][j] - want) / (H / T3.d));
+                worst = pvt_max(worst, cabs(K[i][j] - want) / (H / T3.d));
             }
         CHECK("static-column-k0-w0", ok && worst < 1e-15, "worst %.3g", worst);
     }
@@ -742,7 +742,7 @@ static void test_limits(void)
                         int same = (i < 3) == (j < 3);
                         want = E[i % 3] / L.d * (same ? 1 : -1) - L.rho * w * w * L.d * (same ? 1.0 / 3 : 1.0 / 6);
                     }
-                    worst = fmax(worst, cabs(K[i][j] - want));
+                    worst = pvt_max(worst, cabs(K[i][j] - want));
                 }
             errs[t] = worst / (cabs(E[2]) / L.d);
         }
@@ -766,8 +766,8 @@ static void test_limits(void)
             for (int i = 0; i < 6; i++)
                 for (int j = 0; j < 6; j++) {
                     double complex want = (i % 3 == j % 3) ? E[i % 3] * ((i < 3) == (j < 3) ? 1 : -1) : 0;
-                    a = fmax(a, cabs(L.d * K[i][j] - want));
-                    b = fmax(b, cabs(K[i][j] - F[i][j]));
+                    a = pvt_max(a, cabs(L.d * K[i][j] - want));
+                    b = pvt_max(b, cabs(K[i][j] - F[i][j]));
                 }
             e1[t] = a / cabs(E[2]);
             e2[t] = b / (cabs(E[2]) / L.d);
@@ -794,13 +794,13 @@ static void test_limits(void)
         for (int i = 0; i < 4; i++) {
             ok &= pv_layer_stiffness(&und, ks[i], M_PI / 1.6, 0, K, &e) == 0;
             ok &= pv_layer_stiffness(&und, ks[i], M_PI / 1.6, 1e-6, K2, &e) == 0;
-            worst_c = fmax(worst_c, relerr6(K2, K));
+            worst_c = pvt_max(worst_c, relerr6(K2, K));
             ok &= pv_layer_stiffness(&T3, ks[i], M_PI / 1.6, 1e-6, K2, &e) == 0;
             ref_stiffness(&T3, ks[i], M_PI / 1.6, 1e-6, R);
-            worst_d = fmax(worst_d, relerr6(K2, R));
+            worst_d = pvt_max(worst_d, relerr6(K2, R));
             ok &= pv_layer_stiffness(&T3, ks[i], M_PI / 1.6, 0, K, &e) == 0;
             ref_stiffness(&T3, ks[i], M_PI / 1.6, 0, R);
-            worst_r = fmax(worst_r, relerr6(K, R));
+            worst_r = pvt_max(worst_r, relerr6(K, R));
         }
         CHECK("static-limit-continuous-undamped", ok && worst_c < 1e-12, "|K(1e-6) - K(0)|/|K| = %.3g", worst_c);
         CHECK("static-limit-damped-w-1e-6", ok && worst_d < 1e-13, "vs binary128: %.3g", worst_d);
@@ -829,9 +829,9 @@ static void test_limits(void)
             double n = maxabs6(K);
             for (int a = 0; a < 3; a++)
                 for (int b = 0; b < 3; b++) {
-                    wt = fmax(wt, cabs(K[a][b] - Kt[a][b]) / n);
-                    wt = fmax(wt, cabs(K[3 + a][3 + b] - Kb[a][b]) / n);
-                    wc = fmax(wc, fmax(cabs(K[a][3 + b]), cabs(K[3 + a][b])) / n);
+                    wt = pvt_max(wt, cabs(K[a][b] - Kt[a][b]) / n);
+                    wt = pvt_max(wt, cabs(K[3 + a][3 + b] - Kb[a][b]) / n);
+                    wc = pvt_max(wc, pvt_max(cabs(K[a][3 + b]), cabs(K[3 + a][b])) / n);
                 }
             /* the classical vertical compliance u_z/t_z = ks^2 gp/(mu (4 k^2 gp gs - (2k^2 - ks^2)^2)) */
             double complex mus = T3.mu * (1 - 2 * I * T3.delta), Hs = (T3.lambda + 2 * T3.mu) * (1 - 2 * I * T3.delta);
@@ -844,7 +844,7 @@ static void test_limits(void)
             for (int a = 0; a < 3; a++)
                 for (int b = 0; b < 3; b++) A[3 * a + b] = K[a][b];
             LAPACKE_zgesv(LAPACK_ROW_MAJOR, 3, 1, A, 3, piv, bz, 1);
-            wz = fmax(wz, cabs(bz[2] - cz) / cabs(cz));
+            wz = pvt_max(wz, cabs(bz[2] - cz) / cabs(cz));
         }
         CHECK("thick-layer-blocks-to-halfspace", ok && wt < 1e-12, "worst %.3g", wt);
         CHECK("thick-layer-coupling-vanishes", ok && wc < 1e-12, "worst %.3g", wc);
@@ -876,8 +876,8 @@ static void test_limits(void)
                         double n = maxabs6(K);
                         for (int a = 0; a < 3; a++)
                             for (int b = 0; b < 3; b++) {
-                                worst = fmax(worst, cabs(K[a][b] - Kt[a][b]) / n);
-                                worst = fmax(worst, cabs(K[3 + a][3 + b] - Kb[a][b]) / n);
+                                worst = pvt_max(worst, cabs(K[a][b] - Kt[a][b]) / n);
+                                worst = pvt_max(worst, cabs(K[3 + a][3 + b] - Kb[a][b]) / n);
                             }
                     }
                 }
@@ -893,7 +893,7 @@ static void test_limits(void)
             halfspace_blocks(q, p, Kr, Kt, Kb);
             double n = maxabs6(K);
             for (int a = 0; a < 3; a++)
-                for (int b = 0; b < 3; b++) worst_dyn = fmax(worst_dyn, cabs(K[a][b] - Kt[a][b]) / n);
+                for (int b = 0; b < 3; b++) worst_dyn = pvt_max(worst_dyn, cabs(K[a][b] - Kt[a][b]) / n);
         }
         CHECK("finite-kd-to-1e4-w-to-1e-6", fin, "non-finite or failed evaluation");
         CHECK("large-kd-static-halfspace", fin && worst < 1e-12, "worst %.3g", worst);
@@ -926,12 +926,12 @@ static void test_mode0(void)
             double complex kc = cabs(x) > 0 ? mu * gs * ccosh(x) / csinh(x) : mu / T3.d;
             double complex kx = cabs(x) > 0 ? -mu * gs / csinh(x) : -mu / T3.d;
             double n = maxabs6(K);
-            worst = fmax(worst, fmax(cabs(K[1][1] - kc), cabs(K[4][4] - kc)) / n);
-            worst = fmax(worst, fmax(cabs(K[1][4] - kx), cabs(K[4][1] - kx)) / n);
+            worst = pvt_max(worst, pvt_max(cabs(K[1][1] - kc), cabs(K[4][4] - kc)) / n);
+            worst = pvt_max(worst, pvt_max(cabs(K[1][4] - kx), cabs(K[4][1] - kx)) / n);
             int others[4] = {0, 2, 3, 5};
             for (int a = 0; a < 4; a++) {
                 int l = others[a];
-                wcpl = fmax(wcpl, fmax(fmax(cabs(K[1][l]), cabs(K[l][1])), fmax(cabs(K[4][l]), cabs(K[l][4]))) / n);
+                wcpl = pvt_max(wcpl, pvt_max(pvt_max(cabs(K[1][l]), cabs(K[l][1])), pvt_max(cabs(K[4][l]), cabs(K[l][4]))) / n);
             }
         }
     CHECK("mode0-V-rows-are-SH-layer", ok && worst < 1e-14, "worst %.3g", worst);

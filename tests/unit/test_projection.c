@@ -20,7 +20,7 @@ static pv_soil paper_soil(double b)
 static double maxabs(const double complex *v, size_t n)
 {
     double m = 0;
-    for (size_t i = 0; i < n; i++) m = fmax(m, cabs(v[i]));
+    for (size_t i = 0; i < n; i++) m = pvt_max(m, cabs(v[i]));
     return m;
 }
 
@@ -37,8 +37,8 @@ static void test_mode_transforms(void)
                 fi += cos(m * M_PI * y / a) * cexp(-I * p * y) * h;
                 gi += sin(m * M_PI * y / a) * cexp(-I * p * y) * h;
             }
-            worst = fmax(worst, cabs(fi - pv_mode_f(m, a, p)));
-            worst = fmax(worst, cabs(gi - pv_mode_g(m, a, p)));
+            worst = pvt_max(worst, cabs(fi - pv_mode_f(m, a, p)));
+            worst = pvt_max(worst, cabs(gi - pv_mode_g(m, a, p)));
         }
     CHECK("mode-transforms-closed-form", worst < 1e-5, "worst abs err %.3g", worst);
     CHECK_CLOSE("mode-f-at-pm", pv_mode_f(3, a, 3 * M_PI / a), a, 1e-12, 0);
@@ -80,7 +80,7 @@ static void test_consistency(void)
                     for (size_t j = 0; j < N; j++) Cr[(ci * o.M + mo) * N + j] += wy[k] * psi * R[(k * 4 + ci) * N + j];
                 }
         double scale = maxabs(C, N * N), d = 0;
-        for (size_t i = 0; i < N * N; i++) d = fmax(d, cabs(C[i] - Cr[i]));
+        for (size_t i = 0; i < N * N; i++) d = pvt_max(d, cabs(C[i] - Cr[i]));
         char name[64];
         snprintf(name, sizeof name, "compliance-equals-projected-receivers-%s", pv_hydraulic_name(hyd));
         /* the midpoint rule in y limits this to ~1e-3 */
@@ -113,21 +113,21 @@ static void test_symmetry_and_convergence(void)
         pv_project_compliance(&hp, 1, (pv_hydraulic[]){PV_HYD_IMPERMEABLE}, q, &Q, &o, Cp, &e);
         pv_project_compliance(&hm, 1, (pv_hydraulic[]){PV_HYD_IMPERMEABLE}, -q, &Qm, &o, Cm, &e);
         double sc = maxabs(Cp, N * N);
-        for (size_t i = 0; i < N * N; i++) worst_sym = fmax(worst_sym, cabs(Cm[i] - conj(Cp[i])) / sc);
+        for (size_t i = 0; i < N * N; i++) worst_sym = pvt_max(worst_sym, cabs(Cm[i] - conj(Cp[i])) / sc);
         /* refined quadrature: finer panels and a 4x longer range */
         pv_proj_opts of = o;
         of.accuracy = 4;
         pv_quad Qf;
         pv_quad_build(&Qf, &hp, q, o.a, &of, &e);
         pv_project_compliance(&hp, 1, (pv_hydraulic[]){PV_HYD_IMPERMEABLE}, q, &Qf, &of, Cf, &e);
-        for (size_t i = 0; i < N * N; i++) worst_conv = fmax(worst_conv, cabs(Cf[i] - Cp[i]) / sc);
+        for (size_t i = 0; i < N * N; i++) worst_conv = pvt_max(worst_conv, cabs(Cf[i] - Cp[i]) / sc);
         /* the tail correction against a much longer integration */
         pv_proj_opts ot = o;
         ot.pmax = Q.P * 16;
         pv_quad Qt;
         pv_quad_build(&Qt, &hp, q, o.a, &ot, &e);
         pv_project_compliance(&hp, 1, (pv_hydraulic[]){PV_HYD_IMPERMEABLE}, q, &Qt, &ot, Cf, &e);
-        for (size_t i = 0; i < N * N; i++) worst_tail = fmax(worst_tail, cabs(Cf[i] - Cp[i]) / sc);
+        for (size_t i = 0; i < N * N; i++) worst_tail = pvt_max(worst_tail, cabs(Cf[i] - Cp[i]) / sc);
         pv_quad_free(&Q); pv_quad_free(&Qm); pv_quad_free(&Qf); pv_quad_free(&Qt);
     }
     CHECK("compliance-reality-symmetry", worst_sym < 1e-12, "worst %.3g", worst_sym);
@@ -164,7 +164,7 @@ static void test_passivity(void)
                     for (size_t j = 0; j < N; j++) D[i * N + j] = (C[i * N + j] - conj(C[j * N + i])) / (2 * I);
                 LAPACKE_zheev(LAPACK_ROW_MAJOR, 'N', 'U', (lapack_int)N, D, (lapack_int)N, ev);
                 double sc = maxabs(C, N * N);
-                worst = fmin(worst, ev[0] / sc);
+                worst = pvt_min(worst, ev[0] / sc);
                 pv_quad_free(&Q);
             }
     CHECK("compliance-passive", worst > -1e-9, "smallest eigenvalue of (C - C^H)/2i: %.3g of max |C|", worst);
@@ -199,8 +199,8 @@ static void test_depth_receivers(void)
             bz += G[PV_UZ][PV_TZ] * f * cexp(I * p * rc[r].y) * h / (2 * M_PI);
             bp += G[PV_PF][PV_TZ] * f * cexp(I * p * rc[r].y) * h / (2 * M_PI);
         }
-        worst = fmax(worst, cabs(R[(r * 4 + PV_UZ) * N + 2 * o.M + 1] - bz) / cabs(bz));
-        worst = fmax(worst, cabs(R[(r * 4 + PV_PF) * N + 2 * o.M + 1] - bp) / cabs(bp));
+        worst = pvt_max(worst, cabs(R[(r * 4 + PV_UZ) * N + 2 * o.M + 1] - bz) / cabs(bz));
+        worst = pvt_max(worst, cabs(R[(r * 4 + PV_PF) * N + 2 * o.M + 1] - bp) / cabs(bp));
     }
     CHECK("depth-receivers-vs-brute-force", worst < 1e-6, "worst rel err %.3g", worst);
     free(R);

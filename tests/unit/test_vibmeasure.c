@@ -19,7 +19,7 @@ static double vmax(const double *x, size_t n)
 {
     double m = 0;
     for (size_t j = 0; j < n; j++)
-        m = fmax(m, fabs(x[j]));
+        m = pvt_max(m, fabs(x[j]));
     return m;
 }
 
