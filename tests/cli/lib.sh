@@ -39,3 +39,98 @@ check() {
 
 # has FILE TEXT: the file contains the fixed string.
 has() { grep -qF -- "$2" "$1"; }
+
+# ---- Values. A value check must fail, not pass, when its row is missing or
+# its value is empty, NaN or not a number: awk takes "" as 0, and "nan" as
+# 0 (gawk) or as a NaN that every comparison is false for and every running
+# maximum `if (e > m) m = e` drops (mawk). So values are checked as numbers
+# before they are compared, and rows are looked up as exactly one row.
+
+# A finite decimal number, as the tools print them (no nan, inf or hex).
+NUM_RE='^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$'
+# For awk programs that read values: isnum(x) is 1 for such a number; num(x)
+# is x + 0, and counts in `nonnum` the values that are not numbers, which the
+# END block must test (`exit !(nonnum == 0 && n == ... && m < ...)`).
+AWK_NUM='function isnum(x) { return x ~ /^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$/ }
+function num(x) { if (!isnum(x)) nonnum++; return x + 0 }
+'
+
+# isnum X...: every X is a finite number.
+isnum() {
+    local x
+    [ $# -gt 0 ] || return 1
+    for x in "$@"; do [[ $x =~ $NUM_RE ]] || return 1; done
+}
+
+# lt X Y...: X < Y for every Y; false when any of them is not a number.
+lt() {
+    isnum "$@" && [ $# -ge 2 ] || return 1
+    awk -v x="$1" 'BEGIN { for (i = 1; i < ARGC; i++) if (!(x + 0 < ARGV[i] + 0)) exit 1; exit 0 }' "${@:2}"
+}
+# gt X Y...: X > Y for every Y; false when any of them is not a number.
+gt() {
+    isnum "$@" && [ $# -ge 2 ] || return 1
+    awk -v x="$1" 'BEGIN { for (i = 1; i < ARGC; i++) if (!(x + 0 > ARGV[i] + 0)) exit 1; exit 0 }' "${@:2}"
+}
+# between X LO HI: LO < X < HI, all numbers.
+between() { [ $# -eq 3 ] && gt "$1" "$2" && lt "$1" "$3"; }
+# near X WANT TOL: |X - WANT| <= TOL, all numbers.
+near() {
+    [ $# -eq 3 ] && isnum "$@" || return 1
+    awk -v x="$1" -v w="$2" -v t="$3" 'BEGIN { d = x - w; if (d < 0) d = -d; exit !(d <= t + 0) }'
+}
+
+# calc EXPR NAME=VALUE...: prints the awk expression's value over the named
+# numbers; prints nothing and fails when a value is not a number.
+calc() {
+    local expr=$1 a vars=()
+    shift
+    for a in "$@"; do
+        isnum "${a#*=}" || return 1
+        vars+=(-v "$a")
+    done
+    awk "${vars[@]}" "BEGIN { printf \"%.17g\\n\", $expr }"
+}
+
+# row FILE COND: prints the one line of FILE (comments aside) where the awk
+# condition holds, e.g. row p.txt '$1 == "vz" && $2 == "y0:z0"'; none or
+# several is a failure, said on stderr.
+row() {
+    local n
+    n=$(awk "!/^#/ && ($2) { n++ } END { print n + 0 }" "$1") || return 1
+    if [ "$n" -ne 1 ]; then
+        echo "row: $n lines of $1 match $2, want 1" >&2
+        return 1
+    fi
+    awk "!/^#/ && ($2)" "$1"
+}
+# field FILE COND N: field N of that one row, which must be a number.
+field() {
+    local line v
+    line=$(row "$1" "$2") || return 1
+    v=$(printf '%s\n' "$line" | awk -v n="$3" '{ print $n }')
+    isnum "$v" || { echo "field: '$v' in '$line' is not a number" >&2; return 1; }
+    printf '%s\n' "$v"
+}
+# meta INFO KEY: the value of the one line "meta: KEY=value" of pvinfo's
+# output, which must be a number.
+meta() {
+    local v
+    v=$(row "$1" "/^  meta: $2=/" | sed "s/^  meta: $2=//") || return 1
+    isnum "$v" || { echo "meta: $2='$v' is not a number" >&2; return 1; }
+    printf '%s\n' "$v"
+}
+
+# numeric FILE [N]: every line of FILE that is not empty or a comment holds
+# numbers only, and there are N such lines (at least one without N).
+numeric() {
+    awk -v want="${2:-}" "$AWK_NUM"'!/^#/ && NF { n++; for (i = 1; i <= NF; i++) num($i) }
+        END { exit !(nonnum == 0 && n > 0 && (want == "" || n == want + 0)) }' "$1"
+}
+
+# finite INFO: pvinfo's output (with stats) shows every frame of the stream
+# with statistics and not one NaN or infinity in them.
+finite() {
+    awk '/^[^ ].*: [0-9]+ frames?, / { frames = $2 } /^  stats: / { s++; if ($0 !~ / nan=0 inf=0$/) bad++ }
+        END { exit !(frames > 0 && s == frames && bad == 0) }' "$1"
+}

@@ -11,13 +11,10 @@ set -o pipefail
 K="modes=4 threads=2"
 C="embankment=paper-stiff sleeper=mortar"
 
-# ratio A B: |A - B| / |B|
-rel() { awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; if (d < 0) d = -d; if (b < 0) b = -b; if (a != "" && b > 0) printf "%.6g", d / b }'; }
-# lt X Y: X < Y numerically (false when either is empty or not a number)
-num='^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$'
-lt() { awk -v x="$1" -v y="$2" -v re="$num" 'BEGIN { exit !(x ~ re && y ~ re && x + 0 < y + 0) }'; }
-# peak COMPONENT FILE: the peak |x| at the ground-surface receiver y0:z0 (pvstat text table)
-peak() { awk -v c="$1" '!/^#/ && $1 == c && $2 == "y0:z0" { print $7 }' "$2"; }
+# ratio A B: |A - B| / |B| (nothing unless both are numbers and B != 0)
+rel() { isnum "$1" "$2" && awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; if (d < 0) d = -d; if (b < 0) b = -b; if (b > 0) printf "%.6g", d / b }'; }
+# peak COMPONENT FILE: the peak |x| at the ground-surface receiver y0:z0 (pvstat text table, one row)
+peak() { field "$2" "\$1 == \"$1\" && \$2 == \"y0:z0\"" 7; }
 
 # ---- Doppler band. A harmonic axle load F cos(2 pi f0 t) moving at V is heard
 # by a receiver at w = 2 pi f0 + q V. The ground carries waves at speeds c >= c_R,
@@ -40,9 +37,12 @@ pvinfo stats=n spec.pv | awk -F= '/meta: soil\./ { sub(/.*meta: soil\./, "", $1)
     END { lu = s["lambda"] + s["alpha"] ^ 2 * s["M"]; mu = s["mu"]
         printf "%.10g\n", rayleigh(lu / (2 * (lu + mu))) * sqrt(mu / s["rho"]) }' > cr.txt
 cr=$(cat cr.txt)
-check doppler-rayleigh-speed awk -v c="$cr" 'BEGIN { exit !(c > 54.8 && c < 55.0) }' # 0.9553 Vs, Vs = 57.48 m/s
+check doppler-rayleigh-speed between "$cr" 54.8 55.0 # 0.9553 Vs, Vs = 57.48 m/s
 pvdump polar=y select=component:vz,receiver:y0:z0,hydraulic:permeable spec.pv > spec.txt
-awk -v c="$cr" -v V="$(awk 'BEGIN { print 70 / 3.6 }')" -v f0=20 '!/^#/ && NF {
+check doppler-spectrum-numeric numeric spec.txt
+# (band.txt stays empty, and the checks below fail, unless the spectrum and c_R are numbers)
+: > band.txt
+numeric spec.txt && isnum "$cr" && awk -v c="$cr" -v V="$(calc '70 / 3.6')" -v f0=20 '!/^#/ && NF {
         e = $4 * $4; tot += e; if ($1 > fmax) fmax = $1
         if ($1 >= 0.95 * f0 / (1 + V / c) && $1 <= 1.05 * f0 / (1 - V / c)) wide += e
         if ($1 >= f0 / (1 + V / c) && $1 <= f0 / (1 - V / c)) band += e
@@ -50,10 +50,10 @@ awk -v c="$cr" -v V="$(awk 'BEGIN { print 70 / 3.6 }')" -v f0=20 '!/^#/ && NF {
     END { printf "%.6f %.6f %.4f %.4f %.4f %.4f\n", wide / tot, band / tot, fm, f0 / (1 + V / c), f0 / (1 - V / c), fmax }' spec.txt > band.txt
 read -r wide band fpk flo fhi fmax < band.txt
 # the spectrum reaches well beyond the band (to 62 Hz), so the fractions mean something
-check doppler-spectrum-covers lt "$(awk -v f="$fhi" 'BEGIN { print 1.5 * f }')" "$fmax"
+check doppler-spectrum-covers lt "$(calc '1.5 * f' f="$fhi")" "$fmax"
 check doppler-energy-in-band-5pc lt 0.98 "$wide"     # measured 0.997
 check doppler-energy-in-band lt 0.95 "$band"         # measured 0.99
-check doppler-peak-in-band awk -v f="$fpk" -v lo="$flo" -v hi="$fhi" 'BEGIN { exit !(f > lo && f < hi) }'
+check doppler-peak-in-band between "$fpk" "$flo" "$fhi"
 
 # ---- Convergence in the q grid: one axle at 70 km/h, constant load. The peak
 # velocity under the track is converged when the q range (nq at a fixed
@@ -68,18 +68,18 @@ for g in "1.5 64" "3 128" "3 256" "6 256"; do
     check "convergence-T$1-nq$2-runs" test "$rc" -eq 0
 done
 v1=$(peak vz p-3-128.txt) v2=$(peak vz p-3-256.txt) v3=$(peak vz p-6-256.txt)
-check velocity-peak-found awk -v v="$v1" 'BEGIN { exit !(v > 5e-8 && v < 5e-7) }' # m/s per N: ~1e-7
+check velocity-peak-found between "$v1" 5e-8 5e-7 # m/s per N: ~1e-7
 check velocity-peak-converged-in-nq lt "$(rel "$v2" "$v1")" 0.005
 check velocity-peak-converged-in-window lt "$(rel "$v3" "$v2")" 0.005
 u1=$(peak uz p-1.5-64.txt) u2=$(peak uz p-3-128.txt) u3=$(peak uz p-6-256.txt)
 d1=$(rel "$u2" "$u1") d2=$(rel "$u3" "$u2") # measured 2.1% and 1.05%
-check displacement-peak-converges-like-1/T lt "$d2" "$(awk -v a="$d1" 'BEGIN { if (a != "") print (0.7 * a < 0.015) ? 0.7 * a : 0.015 }')"
+check displacement-peak-converges-like-1/T lt "$d2" 0.015 "$(calc '0.7 * a' a="$d1")"
 
 # ---- Reality: for constant loads the imaginary part of the inverse transform
 # is round-off (pvifft records it relative to the largest |u|).
 for f in h-1.5-64.pv h-6-256.pv; do
-    r=$(pvinfo stats=n "$f" | awk -F= '/meta: ifft.imag_residue=/ { print $2; exit }')
-    check "real-history-$f" awk -v r="$r" 'BEGIN { exit !(r != "" && r + 0 < 1e-12) }'
+    pvinfo stats=n "$f" > "$f.info"
+    check "real-history-$f" lt "$(meta "$f.info" ifft.imag_residue)" 1e-12
 done
 
 # ---- Quasi-static passage. Without losses the ground, the embankment and the
@@ -93,11 +93,11 @@ done
 # t_{N-j} = -t_j of pvifft's centred window (and the largest |t_j + t_{N-j}|)
 asym() {
     pvdump header=n digits=17 select=component:$2,receiver:y0:z0,hydraulic:permeable "$1" |
-        awk -v c="$2" 'NF { t[n] = $1; u[n++] = $2 }
+        awk -v c="$2" "$AWK_NUM"'NF { t[n] = num($1); u[n++] = num($2) }
         END { for (j = 1; j < n; j++) { a = u[j]; b = (c == "vz") ? -u[n - j] : u[n - j]; d = a - b
                 if (d < 0) d = -d; if (d > m) m = d; if (a < 0) a = -a; if (a > M) M = a
                 e = t[j] + t[n - j]; if (e < 0) e = -e; if (e > te) te = e }
-            if (M > 0) printf "%.6g %.3g\n", m / M, te }'
+            if (nonnum == 0 && n > 8 && M > 0) printf "%.6g %.3g\n", m / M, te }'
 }
 passage() { # SPEED_KMH WINDOW_S SOIL-ARGS...
     local s=$1 w=$2
@@ -116,7 +116,7 @@ passage 70 3 soil=paper delta=0 > fast.pv
 read -r as _ < <(asym slow.pv uz)
 read -r af _ < <(asym fast.pv uz)
 check biot-quasi-static-symmetric lt "$as" 0.01               # measured 0.6%
-check biot-asymmetry-grows-with-speed lt "$as" "$(awk -v a="$af" 'BEGIN { print a / 2 }')" # 2.4% at 70 km/h
+check biot-asymmetry-grows-with-speed lt "$as" "$(calc 'a / 2' a="$af")" # 2.4% at 70 km/h
 
 # ---- A hydraulic case the recipe asks for but the stream lacks: pvload stops
 # with one line naming the stream and the cases it has, nothing reaches the

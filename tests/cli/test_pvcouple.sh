@@ -14,9 +14,9 @@ check coupled-kind has info.txt "kind=coupled"
 check receivers-rail-top has info.txt "names=y0:z0,y0:z3,rail,top"
 check kernel-history-kept has info.txt "history: pvkernel"
 check couple-history has info.txt "history: pvcouple"
-check no-nan sh -c '! grep -q "nan=[1-9]" info.txt'
+check no-nan finite info.txt
 # the force on the ground is close to the axle load for the weak sleeper form
-awk -F'[=,]' '/couple.fz_ground/ { if ($2 < 0.9 || $2 > 1.1) bad = 1; n++ } END { exit !(n == 4 && !bad) }' info.txt &&
+awk -F'[=,]' "$AWK_NUM"'/couple.fz_ground/ { if (!(isnum($2) && $2 >= 0.9 && $2 <= 1.1)) bad = 1; n++ } END { exit !(n == 4 && !bad) }' info.txt &&
     pass force-near-axle-load || fail force-near-axle-load "couple.fz_ground out of [0.9, 1.1]"
 run pvcouple g.pv < /dev/null
 expect stdin-file-ok 0

@@ -19,30 +19,30 @@ check history-kind has info.txt "kind=history"
 check time-axis has info.txt "axis 1: t          n=512    o=-4 d=0.015625 (to 3.98437)  s"
 check components has info.txt "names=uz,vz,az,pf"
 check history-line has info.txt "history: pvifft"
-awk -F= '/ifft.imag_residue=/ { exit !($2 < 1e-13) }' info.txt && pass constant-load-real ||
+lt "$(meta info.txt ifft.imag_residue)" 1e-13 && pass constant-load-real ||
     fail constant-load-real "$(grep imag_residue info.txt)"
 pvdump $sel digits=17 header=n h1.pv | grep -v '^$' > u1.txt
 # closed form: uz = 3 exp(-V^2 t^2 / (2 s^2)) / (s sqrt(2 pi)) per newton
-awk '{ t = $1; w = 3 * exp(-2500 * t * t / 32) / (4 * sqrt(2 * 3.141592653589793));
-    e = $2 - w; if (e < 0) e = -e; if (e > m) m = e; n++ } END { exit !(n == 512 && m < 1e-14) }' u1.txt &&
+awk "$AWK_NUM"'{ t = num($1); w = 3 * exp(-2500 * t * t / 32) / (4 * sqrt(2 * 3.141592653589793));
+    e = num($2) - w; if (e < 0) e = -e; if (e > m) m = e; n++ } END { exit !(nonnum == 0 && n == 512 && m < 1e-14) }' u1.txt &&
     pass gauss-closed-form || fail gauss-closed-form "history differs from the closed form"
 # quasi-static symmetry: H even in q gives u(t) = u(-t), and t_{N-j} = -t_j
-awk '{ u[NR - 1] = $2 } END { for (j = 1; j < 512; j++) { e = u[j] - u[512 - j]; if (e < 0) e = -e; if (e > m) m = e }
-    exit !(m < 1e-15) }' u1.txt && pass symmetric-about-passage || fail symmetric-about-passage "asymmetric"
+awk "$AWK_NUM"'{ u[NR - 1] = num($2) } END { for (j = 1; j < 512; j++) { e = u[j] - u[512 - j]; if (e < 0) e = -e; if (e > m) m = e }
+    exit !(nonnum == 0 && NR == 512 && m < 1e-15) }' u1.txt && pass symmetric-about-passage || fail symmetric-about-passage "asymmetric"
 
 # superposition: 100 kN at 0 and 50 kN 25 m behind (0.5 s = 32 samples later)
 printf 'name pair\nunits kN\n0 100\n25 50\n' > pair.train
 pvload train=pair.train c.pv | pvifft pad=2 align=first | pvdump $sel digits=17 header=n | grep -v '^$' > u2.txt
-paste u1.txt u2.txt | awk '{ u[NR - 1] = $2; v[NR - 1] = $4 } END {
+paste u1.txt u2.txt | awk "$AWK_NUM"'{ u[NR - 1] = num($2); v[NR - 1] = num($4) } END {
     for (j = 0; j < 512; j++) { k = j - 32; s = 1; if (k < 0) { k += 512; s = -1 }  # anti-periodic wrap
         e = v[j] - (1e5 * u[j] + 5e4 * s * u[k]); if (e < 0) e = -e; if (e > m) m = e; if (v[j] > p) p = v[j] }
-    exit !(m < 1e-12 * p) }' && pass superposition || fail superposition "two axles != shifted single axles"
+    exit !(nonnum == 0 && NR == 512 && m < 1e-12 * p) }' && pass superposition || fail superposition "two axles != shifted single axles"
 
 # a harmonic load: Re is the response to F cos(Omega t): 3 cos(Omega t) g(t)
 "$syn" gen nq=256 V=50 T=8 s=4 omega=31.415926535897931 > c5.pv
 pvload train=single c5.pv | pvifft pad=2 | tee h5.pv | pvdump $sel digits=17 header=n | grep -v '^$' |
-    awk '{ t = $1; w = 3 * cos(31.415926535897931 * t) * exp(-2500 * t * t / 32) / (4 * sqrt(2 * 3.141592653589793));
-    e = $2 - w; if (e < 0) e = -e; if (e > m) m = e; n++ } END { exit !(n == 512 && m < 1e-14) }' &&
+    awk "$AWK_NUM"'{ t = num($1); w = 3 * cos(31.415926535897931 * t) * exp(-2500 * t * t / 32) / (4 * sqrt(2 * 3.141592653589793));
+    e = num($2) - w; if (e < 0) e = -e; if (e > m) m = e; n++ } END { exit !(nonnum == 0 && n == 512 && m < 1e-14) }' &&
     pass harmonic-closed-form || fail harmonic-closed-form "Re differs from 3 cos(Omega t) g(t)"
 pvinfo h5.pv > i5.txt
 check harmonic-real-part-noted has i5.txt "the response to F cos(Omega t)"
@@ -54,13 +54,13 @@ expect spectrum-runs 0
 pvinfo "$T/out" > is.txt
 check spectrum-kind has is.txt "kind=spectrum"
 pvdump $sel digits=17 header=n "$T/out" | grep -v '^$' |
-    awk '{ a = $2^2 + $3^2; if (a > m) { m = a; f = $1 } } END { d = f - (5 + 0.5 * 50 / (2 * 3.141592653589793));
-    if (d < 0) d = -d; print f > "fpeak.txt"; exit !(d <= 0.125) }' && pass spectrum-peak-doppler ||
+    awk "$AWK_NUM"'{ a = num($2)^2 + num($3)^2; if (a > m) { m = a; f = num($1) }; n++ } END { d = f - (5 + 0.5 * 50 / (2 * 3.141592653589793));
+    if (d < 0) d = -d; print f > "fpeak.txt"; exit !(nonnum == 0 && n > 100 && d <= 0.125) }' && pass spectrum-peak-doppler ||
     fail spectrum-peak-doppler "peak at $(cat fpeak.txt) Hz, want 8.98 +- 0.125"
 # constant load: f = q V / 2 pi >= 0 only, value (1/V) H S at f = 0.0625 Hz (first bin)
-pvifft kind=spectrum components=uz l1.pv | pvdump $sel digits=17 header=n | head -1 |
-    awk '{ w = 3 * exp(-0.5 * (0.5 * 2 * 3.141592653589793 / 400 * 4)^2) / 50; e = $2 - w; if (e < 0) e = -e;
-    d = $1 - 0.0625; if (d < 0) d = -d; exit !(d < 1e-12 && e < 1e-15 && $3 == 0) }' && pass spectrum-value || fail spectrum-value "first bin wrong"
+pvifft kind=spectrum components=uz l1.pv | pvdump $sel digits=17 header=n | head -1 > bin1.txt
+numeric bin1.txt 1 && awk '{ w = 3 * exp(-0.5 * (0.5 * 2 * 3.141592653589793 / 400 * 4)^2) / 50; e = $2 - w; if (e < 0) e = -e;
+    d = $1 - 0.0625; if (d < 0) d = -d; exit !(d < 1e-12 && e < 1e-15 && $3 == 0) }' bin1.txt && pass spectrum-value || fail spectrum-value "first bin wrong: $(cat bin1.txt)"
 
 # window warnings: a slowly decaying response wraps around; a long train does not fit
 "$syn" gen model=lorentz L=0.2 nq=256 V=50 T=2 > slow.pv

@@ -15,7 +15,7 @@ check compliance-part has info.txt "part=compliance"
 check receivers-part has info.txt "part=receivers"
 check soil-in-metadata has info.txt "soil.b=1000000"
 check history-line has info.txt "history: pvkernel"
-check no-nan sh -c '! grep -q "nan=[1-9]" info.txt'
+check no-nan finite info.txt
 
 # Sharded runs concatenate to the unsharded frames (payloads; history differs).
 pvkernel $small shards=3 shard=0 > s0.pv
@@ -37,8 +37,8 @@ check raw-components has raw.txt "names=ux.tx,ux.ty"
 # Reality: G(-q, -p, -w) = conj G(q, p, w) through the tool (raw, fixed w).
 pvkernel raw=y q=0.7 p=1.3 zraw=0.5 freq=12 hydraulic=permeable | pvdump digits=17 header=n > plus.txt
 pvkernel raw=y q=-0.7 p=-1.3 zraw=0.5 freq=-12 hydraulic=permeable | pvdump digits=17 header=n > minus.txt
-paste plus.txt minus.txt | awk 'NF>=12 { n++; re=$5-$11; im=$6+$12; s=($5^2+$6^2)^0.5+1e-300;
-    e=(re^2+im^2)^0.5/s; if (e>m) m=e } END { exit !(n == 16 && m < 1e-12) }' &&
+paste plus.txt minus.txt | awk "$AWK_NUM"'NF>=12 { n++; re=num($5)-num($11); im=num($6)+num($12); s=($5^2+$6^2)^0.5+1e-300;
+    e=(re^2+im^2)^0.5/s; if (e>m) m=e } END { exit !(nonnum == 0 && n == 16 && m < 1e-12) }' &&
     pass raw-reality-symmetry || fail raw-reality-symmetry "conjugate symmetry violated"
 
 # Bad input: a one-line error naming the parameter, exit 2, nothing on stdout.

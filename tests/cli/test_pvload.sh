@@ -20,17 +20,17 @@ check history-added has info.txt "history: pvload"
 # one axle of 1 N: the loaded values are H itself
 pvdump digits=17 header=n c.pv | awk 'NF {print $NF, $(NF-1)}' > c.txt
 pvdump digits=17 header=n l.pv | awk 'NF {print $NF, $(NF-1)}' > l.txt
-check unit-axle-is-H cmp -s c.txt l.txt
+check unit-axle-is-H sh -c '[ -s c.txt ] && cmp -s c.txt l.txt'
 
 # S(q) = sum F_k exp(i q pos_k): a two-axle file against the closed form at each q
 printf 'name pair\nunits kN\n0 100\n25 50 # kN\n' > pair.train
 pvload train=pair.train c.pv | pvdump select=component:uz,receiver:0,hydraulic:permeable,harmonic:h0 digits=17 header=n > pair.txt
 pvdump select=component:uz,receiver:0,hydraulic:permeable digits=17 header=n c.pv > one.txt
 pvinfo c.pv | awk -F= '/meta: q=/ {print $2}' > q.txt; grep -v '^$' one.txt > one1.txt; grep -v '^$' pair.txt > pair1.txt
-paste q.txt one1.txt pair1.txt | awk 'NF == 5 { q = $1; hr = $2; hi = $3;
+paste q.txt one1.txt pair1.txt | awk "$AWK_NUM"'{ q = num($1); hr = num($2); hi = num($3);
     sr = 1e5 + 5e4 * cos(25 * q); si = 5e4 * sin(25 * q);
-    er = hr * sr - hi * si - $4; ei = hr * si + hi * sr - $5; e = sqrt(er^2 + ei^2) / (1.5e5 * sqrt(hr^2 + hi^2));
-    if (e > m) m = e; n++ } END { exit !(n == 64 && m < 1e-14) }' &&
+    er = hr * sr - hi * si - num($4); ei = hr * si + hi * sr - num($5); e = sqrt(er^2 + ei^2) / (1.5e5 * sqrt(hr^2 + hi^2));
+    if (e > m) m = e; n++ } END { exit !(nonnum == 0 && n == 64 && NF == 5 && m < 1e-14) }' &&
     pass axle-sum || fail axle-sum "loaded != S(q) H"
 
 # two harmonics in lockstep: amplitudes, phases and the Omega list
@@ -42,7 +42,9 @@ check harmonic-omega has h2.txt "harmonic.omega=0,31.4159"
 check harmonic-phase has h2.txt "harmonic.phase=0,90"
 pvdump frames=0 select=component:uz,receiver:0,hydraulic:permeable,harmonic:h1 digits=17 header=n "$T/out" > h1.txt
 pvdump frames=0 select=component:uz,receiver:0,hydraulic:permeable digits=17 header=n c5.pv > c51.txt
-paste c51.txt h1.txt | awk '{ er = $3 + 0.5 * $2; ei = $4 - 0.5 * $1; exit !(sqrt(er^2 + ei^2) < 1e-15 * sqrt($1^2 + $2^2)) }' &&
+grep -v '^$' c51.txt > c51n.txt; grep -v '^$' h1.txt > h1n.txt
+paste c51n.txt h1n.txt > ch.txt
+numeric ch.txt 1 && awk '{ er = $3 + 0.5 * $2; ei = $4 - 0.5 * $1; exit !(NF == 4 && sqrt(er^2 + ei^2) < 1e-15 * sqrt($1^2 + $2^2)) }' ch.txt &&
     pass harmonic-amplitude || fail harmonic-amplitude "0.5 exp(i 90 deg) not applied"
 
 # presets print as train files that read back the same

@@ -11,7 +11,7 @@ pvgen n1=5 o1=1 label1=x unit1=m nframes=2 > r.pv
 # Recompressing and concatenating never changes what the frames hold.
 pvcat compress=9 c.pv | pvcat | pvdump > a.txt
 pvdump c.pv > b.txt
-check recompress-roundtrip cmp -s a.txt b.txt
+check recompress-roundtrip sh -c '[ -s a.txt ] && cmp -s a.txt b.txt'
 run pvinfo brief=y compressed.pv
 pvcat compress=9 c.pv > z.pv
 run pvinfo brief=y z.pv
@@ -28,7 +28,7 @@ run pvinfo c.pv
 expect info-status 0
 check info-axis-uniform has "$T/out" "axis 1: f          n=4      o=0 d=0.5 (to 1.5)  Hz"
 check info-axis-names has "$T/out" "names=ux,uy,uz"
-check info-history has "$T/out" "history: pvgen 0.1.0"
+check info-history has "$T/out" "history: pvgen $(pvgen --version | awk '$2 == "(porovib)" { print $3 }') n1=4 "
 check info-stats has "$T/out" "|z| min=0"
 check info-summary has "$T/out" "c.pv: 3 frames, "
 pvgen n1=4 func=nan > nan.pv && run pvinfo nan.pv
