@@ -15,16 +15,22 @@ $(error missing build dependencies: $(PKG_MISSING). On Debian: apt-get install p
 endif
 endif
 
+# CFLAGS, CPPFLAGS, LDFLAGS and LDLIBS are the user's (`make CFLAGS=-O0`
+# replaces CFLAGS whole). What the build needs, the language level, the
+# warnings, the include paths and the libraries, is in PV_* variables that
+# no command-line setting replaces; the variant's own flags come last.
 OPT      ?= -O2
 CFLAGS   ?= $(OPT) -g
-CFLAGS   += -std=c11 -Wall -Wextra -D_XOPEN_SOURCE=700 -Ilib \
-            $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
-LDLIBS   += $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lm -lpthread
+PV_CPPFLAGS := -D_XOPEN_SOURCE=700 -Ilib $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+PV_CFLAGS   := -std=c11 -Wall -Wextra
+PV_LDLIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lm -lpthread
 SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+PV_VARIANT_CFLAGS :=
+PV_VARIANT_LDFLAGS :=
 
 ifeq ($(VARIANT),asan)
-CFLAGS  += $(SANFLAGS) -O1
-LDFLAGS += $(SANFLAGS)
+PV_VARIANT_CFLAGS  := $(SANFLAGS) -O1
+PV_VARIANT_LDFLAGS := $(SANFLAGS)
 endif
 
 LIB_SRC   := $(sort $(wildcard lib/*.c))
@@ -32,18 +38,23 @@ TOOL_SRC  := $(sort $(wildcard tools/*.c))
 TEST_SRC  := $(sort $(wildcard tests/unit/*.c))
 BENCH_SRC := $(sort $(wildcard tests/bench/*.c))
 
-LIB_OBJ  := $(LIB_SRC:%.c=$(B)/%.o)
-LIBPV    := $(B)/libporovib.a
-TOOLS    := $(TOOL_SRC:tools/%.c=$(B)/bin/%)
-TESTS    := $(TEST_SRC:tests/unit/%.c=$(B)/tests/%)
-BENCHES  := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
+LIB_OBJ   := $(LIB_SRC:%.c=$(B)/%.o)
+TOOL_OBJ  := $(TOOL_SRC:%.c=$(B)/%.o)
+TEST_OBJ  := $(TEST_SRC:%.c=$(B)/%.o)
+BENCH_OBJ := $(BENCH_SRC:%.c=$(B)/%.o)
+LIBPV     := $(B)/libporovib.a
+TOOLS     := $(TOOL_SRC:tools/%.c=$(B)/bin/%)
+TESTS     := $(TEST_SRC:tests/unit/%.c=$(B)/tests/%)
+BENCHES   := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 
 .PHONY: all tools tests check check-sanitize bench demo paper fuzz install clean
 .DELETE_ON_ERROR:
 
+# bin/ holds copies of the release tools; install -C -m 755 copies only what
+# differs and restores the mode of a copy that lost it (cp -f would keep it).
 all: tools
 ifeq ($(VARIANT),rel)
-	@mkdir -p bin && for t in $(TOOLS); do cp -f $$t bin/; done
+	@mkdir -p bin && for t in $(TOOLS); do install -C -m 755 $$t bin/ || exit 1; done
 endif
 
 tools: $(TOOLS)
@@ -51,26 +62,28 @@ tests: $(TESTS) tools
 
 $(B)/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(PV_CPPFLAGS) $(CPPFLAGS) $(PV_CFLAGS) $(CFLAGS) $(PV_VARIANT_CFLAGS) -MMD -MP -c $< -o $@
 
 $(LIBPV): $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
-$(B)/bin/%: $(B)/tools/%.o $(LIBPV)
+# Static pattern rules: each object is a named prerequisite, not an
+# intermediate file that make would delete after the first build (and, once
+# the .d files name it, rebuild on the second).
+$(TOOLS): $(B)/bin/%: $(B)/tools/%.o $(LIBPV)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) $^ $(LDLIBS) -o $@
+	$(CC) $(PV_VARIANT_LDFLAGS) $(LDFLAGS) $^ $(PV_LDLIBS) $(LDLIBS) -o $@
 
-$(B)/tests/%: $(B)/tests/unit/%.o $(LIBPV)
+$(TESTS): $(B)/tests/%: $(B)/tests/unit/%.o $(LIBPV)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) $^ $(LDLIBS) -o $@
+	$(CC) $(PV_VARIANT_LDFLAGS) $(LDFLAGS) $^ $(PV_LDLIBS) $(LDLIBS) -o $@
 
-$(B)/bench/%: $(B)/tests/bench/%.o $(LIBPV)
+$(BENCHES): $(B)/bench/%: $(B)/tests/bench/%.o $(LIBPV)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) $^ $(LDLIBS) -o $@
+	$(CC) $(PV_VARIANT_LDFLAGS) $(LDFLAGS) $^ $(PV_LDLIBS) $(LDLIBS) -o $@
 
--include $(LIB_OBJ:.o=.d) $(TOOL_SRC:tools/%.c=$(B)/tools/%.d) \
-         $(TEST_SRC:tests/unit/%.c=$(B)/tests/unit/%.d) $(BENCH_SRC:tests/bench/%.c=$(B)/tests/bench/%.d)
+-include $(LIB_OBJ:.o=.d) $(TOOL_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(BENCH_OBJ:.o=.d)
 
 # The whole suite: release build, then the sanitizer build; one summary line last.
 check:
