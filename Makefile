@@ -33,6 +33,20 @@ PV_VARIANT_CFLAGS  := $(SANFLAGS) -O1
 PV_VARIANT_LDFLAGS := $(SANFLAGS)
 endif
 
+# The build's version, carried by --version and every history line as
+# PV_VERSION = release "+" this (lib/pv_common.h): `git describe` at the top
+# of a git checkout, else the first line of a VERSION file (for a tree
+# without git), else "unknown". Only characters [A-Za-z0-9._+-] are kept, so
+# that it stays one word of a history line. It reaches only the files that
+# use PV_VERSION, through $(B)/pv_version.h, which is rewritten only when the
+# version changes: a new commit recompiles those few files, nothing else.
+PV_BUILD_VERSION := $(shell { { [ -z "$$(git rev-parse --show-prefix 2>/dev/null)" ] && \
+    git rev-parse --is-inside-work-tree >/dev/null 2>&1 && git describe --always --dirty --tags 2>/dev/null; } || \
+    head -n 1 VERSION 2>/dev/null; } | head -n 1 | tr -cd 'A-Za-z0-9._+-')
+ifeq ($(PV_BUILD_VERSION),)
+PV_BUILD_VERSION := unknown
+endif
+
 LIB_SRC   := $(sort $(wildcard lib/*.c))
 TOOL_SRC  := $(sort $(wildcard tools/*.c))
 TEST_SRC  := $(sort $(wildcard tests/unit/*.c))
@@ -46,8 +60,10 @@ LIBPV     := $(B)/libporovib.a
 TOOLS     := $(TOOL_SRC:tools/%.c=$(B)/bin/%)
 TESTS     := $(TEST_SRC:tests/unit/%.c=$(B)/tests/%)
 BENCHES   := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
+VERSION_H := $(B)/pv_version.h
+VERSION_OBJ := $(patsubst %.c,$(B)/%.o,$(shell grep -l PV_VERSION $(LIB_SRC) $(TOOL_SRC) $(TEST_SRC) $(BENCH_SRC) 2>/dev/null))
 
-.PHONY: all tools tests check check-sanitize bench demo paper fuzz install clean
+.PHONY: all tools tests check check-sanitize bench demo paper fuzz install clean version FORCE
 .DELETE_ON_ERROR:
 
 # bin/ holds copies of the release tools; install -C -m 755 copies only what
@@ -62,7 +78,18 @@ tests: $(TESTS) tools
 
 $(B)/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(PV_CPPFLAGS) $(CPPFLAGS) $(PV_CFLAGS) $(CFLAGS) $(PV_VARIANT_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(PV_CPPFLAGS) $(CPPFLAGS) $(PV_CFLAGS) $(CFLAGS) $(PV_VARIANT_CFLAGS) $(PV_VERSION_FLAGS) -MMD -MP -c $< -o $@
+
+$(VERSION_OBJ): $(VERSION_H)
+$(VERSION_OBJ): PV_VERSION_FLAGS = -include $(VERSION_H)
+
+$(VERSION_H): FORCE
+	@mkdir -p $(dir $@)
+	@printf '#define PV_VERSION_BUILD "%s"\n' '$(PV_BUILD_VERSION)' > $@.tmp
+	@if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv -f $@.tmp $@; fi
+
+version:
+	@echo $(PV_BUILD_VERSION)
 
 $(LIBPV): $(LIB_OBJ)
 	@rm -f $@

@@ -7,7 +7,14 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define PV_VERSION "0.1.0"
+#define PV_RELEASE "0.1.0"
+/* What --version and history lines say: the release, "+" the build's own
+ * version when make passes it (git describe; Makefile, pv_version.h). */
+#ifdef PV_VERSION_BUILD
+#define PV_VERSION PV_RELEASE "+" PV_VERSION_BUILD
+#else
+#define PV_VERSION PV_RELEASE
+#endif
 
 /* Exit codes of every tool (docs/TOOLS.md). */
 enum {

@@ -19,7 +19,10 @@ for c in "$T"/ex_*.cmd; do
     n=$((n + 1))
     base=${c%.cmd}
     bash -c "$(cat "$c")" > "$base.got" 2>&1
-    if cmp -s "$base.got" "$base.want"; then
+    # a stream's size counts its history lines, whose version (0.1.0+git
+    # describe) varies from build to build: the summary's byte count is not compared
+    for f in "$base.got" "$base.want"; do sed -E 's/(frames?), [0-9]+ bytes;/\1, N bytes;/' "$f" > "$f.n"; done
+    if cmp -s "$base.got.n" "$base.want.n"; then
         pass "example/$(basename "$base")"
     else
         fail "example/$(basename "$base")" "'$(cat "$c")' printed: $(head -c 300 "$base.got")"
@@ -28,11 +31,12 @@ done
 [ $n -ge 3 ] && pass examples-found || fail examples-found "only $n examples in TOOLS.md"
 
 for t in pvinfo pvdump pvcat pvgen; do
-    missing=""
+    missing="" n=0
     "$t" -h > help.txt || { fail "params-documented/$t" "$t -h failed"; continue; }
     for p in $(<help.txt awk '/^parameters/ { on = 1; getline; next } on && /^  [a-z]/ { print $1 } on && /^$/ { on = 0 }'); do
+        n=$((n + 1))
         case $p in n[23]|o[123]|d[123]|label[123]|unit[123]|coords[123]|labels[123]) continue ;; esac
         grep -qF -- "\`$p=\`" "$doc" || missing="$missing $p"
     done
-    [ -z "$missing" ] && pass "params-documented/$t" || fail "params-documented/$t" "missing:$missing"
+    [ "$n" -gt 1 ] && [ -z "$missing" ] && pass "params-documented/$t" || fail "params-documented/$t" "missing:$missing (of $n)"
 done
