@@ -61,7 +61,7 @@ TOOLS     := $(TOOL_SRC:tools/%.c=$(B)/bin/%)
 TESTS     := $(TEST_SRC:tests/unit/%.c=$(B)/tests/%)
 BENCHES   := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 VERSION_H := $(B)/pv_version.h
-VERSION_OBJ := $(patsubst %.c,$(B)/%.o,$(shell grep -l PV_VERSION $(LIB_SRC) $(TOOL_SRC) $(TEST_SRC) $(BENCH_SRC) 2>/dev/null))
+VERSION_OBJ := $(patsubst %.c,$(B)/%.o,$(shell grep -l PV_VERSION /dev/null $(LIB_SRC) $(TOOL_SRC) $(TEST_SRC) $(BENCH_SRC) 2>/dev/null))
 
 .PHONY: all tools tests check check-sanitize bench demo paper fuzz install clean version FORCE
 .DELETE_ON_ERROR:
@@ -85,8 +85,8 @@ $(VERSION_OBJ): PV_VERSION_FLAGS = -include $(VERSION_H)
 
 $(VERSION_H): FORCE
 	@mkdir -p $(dir $@)
-	@printf '#define PV_VERSION_BUILD "%s"\n' '$(PV_BUILD_VERSION)' > $@.tmp
-	@if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv -f $@.tmp $@; fi
+	@line='#define PV_VERSION_BUILD "$(PV_BUILD_VERSION)"'; \
+	    [ "$$(cat $@ 2>/dev/null)" = "$$line" ] || printf '%s\n' "$$line" > $@
 
 version:
 	@echo $(PV_BUILD_VERSION)
