@@ -1,7 +1,7 @@
 /* Track-embankment-ground coupling for one q and one hydraulic case: the
  * layer's modal stiffness, the track operator on its top and the ground's
  * footprint compliance under its base, solved together (docs/THEORY.md 5,
- * drafted in docs/THEORY-track-draft.md). */
+ * 6: the layer and the coupling). */
 #ifndef PV_COUPLE_H
 #define PV_COUPLE_H
 

@@ -28,7 +28,7 @@ double pv_soil_cp_undrained(const pv_soil *s);
 
 #endif
 
-/* Named parameter sets (docs/SOILS.md):
+/* Named parameter sets (docs/TOOLS-kernel.md, "The soil"):
  *   paper            the paper's Table 4, b = 1e6 N s/m^4, rho = 1816 read as the
  *                    density of the whole saturated soil (see rho_reading)
  *   paper-lowperm    the same with b = 1e9 N s/m^4

@@ -1,7 +1,7 @@
 /* The track on the embankment top: two rails (Euler-Bernoulli beams in z and
  * y, rods in x) on strips of width c at y = +-b_R, and the sleepers as an
  * orthotropic Kirchhoff plate over |y| < b_s, stiff across the track only.
- * docs/THEORY.md section 5 gives the model and the paper's (9)-(11), (58)-(64). */
+ * docs/THEORY.md section 6 gives the model and the paper's (9)-(11), (58)-(64). */
 #ifndef PV_TRACK_H
 #define PV_TRACK_H
 
@@ -80,7 +80,7 @@ void pv_track_operator(const pv_track *t, double a, int M, double q, double omeg
  * rests on the plate: pv_plate_rail_weights. */
 void pv_track_rail_weights(const pv_track *t, double a, int M, double *w);
 
-/* The mortar form (docs/THEORY-track-draft.md section 5.4). Three bodies with
+/* The mortar form (docs/THEORY.md section 6.4). Three bodies with
  * their own unknowns, each tied to the embankment top by a contact traction
  * with the inverse-square-root edge singularity of a rigid punch:
  *   the sleeper plate, |y| < b_s, s = y / b_s:

@@ -51,7 +51,7 @@ static const pv_tool tool = {
         "vertical displacement) and at the embankment top on the centre line ('top').\n"
         "The default sleeper=mortar gives the sleeper plate and the rail feet their own\n"
         "unknowns, tied to the top by contact tractions with the edge singularity\n"
-        "(docs/THEORY-track-draft.md): with 32 modes the rail and the centre line are\n"
+        "(docs/THEORY.md 6.4): with 32 modes the rail and the centre line are\n"
         "within 0.3% of their converged values, against 2-8% with sleeper=weak.",
     .example = "pvkernel modes=16 nq=256 | pvcouple track=full | pvinfo brief=y",
     .params = params,
