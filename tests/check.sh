@@ -14,7 +14,7 @@ for b in "$@"; do
         [ -f "$t" ] && [ -x "$t" ] || continue
         name=$(basename "$t")
         out=$("$t" 2>&1); rc=$?
-        printf '%s\n' "$out" | sed "s|^\(PASS\|FAIL\) |\1 $variant:|" >>"$log"
+        printf '%s\n' "$out" | sed "s#^\(PASS\|FAIL\) #\1 $variant:#" >>"$log"
         if [ $rc -ne 0 ] && ! printf '%s\n' "$out" | grep -q '^FAIL '; then
             echo "FAIL $variant:$name: exited $rc without a FAIL line" >>"$log"
             printf '%s\n' "$out" | tail -5 | sed 's/^/    /' >>"$log"
@@ -23,7 +23,7 @@ for b in "$@"; do
     for s in "$here"/cli/*.sh; do
         [ -f "$s" ] && [ "$(basename "$s")" != lib.sh ] || continue # lib.sh: helpers
         out=$(PV_BIN="$top/$b/bin" PATH="$top/$b/bin:$PATH" bash "$s" 2>&1); rc=$?
-        printf '%s\n' "$out" | sed "s|^\(PASS\|FAIL\) |\1 $variant:|" >>"$log"
+        printf '%s\n' "$out" | sed "s#^\(PASS\|FAIL\) #\1 $variant:#" >>"$log"
         if [ $rc -ne 0 ] && ! printf '%s\n' "$out" | grep -q '^FAIL '; then
             echo "FAIL $variant:$(basename "$s"): exited $rc without a FAIL line" >>"$log"
         fi
