@@ -202,9 +202,10 @@ double pv_vdb(const double *v, size_t n, double dt)
 
 size_t pv_argmax_abs(const double *x, size_t n)
 {
+    /* a NaN wins: a peak must never hide one */
     size_t best = 0;
-    for (size_t j = 1; j < n; j++)
-        if (fabs(x[j]) > fabs(x[best]))
+    for (size_t j = 1; j < n && !isnan(x[best]); j++)
+        if (isnan(x[j]) || fabs(x[j]) > fabs(x[best]))
             best = j;
     return best;
 }

@@ -66,7 +66,7 @@ void pv_band_levels(pv_rfft *w, const double *v, size_t n, double dt, double tav
 double pv_sliding_rms_max(const double *x, size_t n, double dt, double win);
 double pv_vdb(const double *v, size_t n, double dt); /* dB re 2.54e-8 m/s */
 
-/* Index of max |x| (0 for n = 0). */
+/* Index of max |x| (0 for n = 0); the first NaN if there is one. */
 size_t pv_argmax_abs(const double *x, size_t n);
 
 #endif

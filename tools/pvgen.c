@@ -49,7 +49,7 @@ static const pv_tool tool = {
 
 static void set_axis(pv_frame *f, const pv_args *a, int i, size_t n)
 {
-    char key[16];
+    char key[32]; /* "coords" + any int */
     const char *label, *unit, *labels;
     snprintf(key, sizeof key, "label%d", i);
     label = pv_get_string(a, key);

@@ -67,6 +67,8 @@ typedef struct {
     pv_axis comp, recv, hyd;
 } collected;
 
+static double nan_max(double a, double b) { return isnan(a) || isnan(b) ? NAN : a > b ? a : b; }
+
 static void fail_at(const char *name, long frame, const char *fmt, const char *detail)
 {
     pv_tool_fail(&tool, PV_ERR_FORMAT, "%s frame %ld: %s%s", name, frame, fmt, detail ? detail : "");
@@ -347,9 +349,10 @@ static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
                 double *dst = u + N * (o + noc * (r + c->nr * h));
                 for (size_t j = 0; j < N; j++) {
                     dst[j] = creal(c0[j]) + creal(ch[j]);
-                    im_max[g] = fmax(im_max[g], fabs(cimag(c0[j])));
-                    abs_max[g] = fmax(abs_max[g], cabs(c0[j]));
-                    peak[g] = fmax(peak[g], fabs(dst[j]));
+                    /* maxima that keep a NaN (fmax drops it); pv_write refuses it then */
+                    im_max[g] = nan_max(im_max[g], fabs(cimag(c0[j])));
+                    abs_max[g] = nan_max(abs_max[g], cabs(c0[j]));
+                    peak[g] = nan_max(peak[g], fabs(dst[j]));
                 }
             }
     pv_frame_set_axis(out, 1, "t", N, t0, pv_ifft_dt(p), "s");
@@ -357,7 +360,7 @@ static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
     double resid = 0;
     for (int g = 0; g < 4; g++)
         if (abs_max[g] > 0)
-            resid = fmax(resid, im_max[g] / abs_max[g]);
+            resid = nan_max(resid, im_max[g] / abs_max[g]);
     if (have_const)
         pv_meta_set(&out->meta, "ifft.imag_residue", "%.3g", resid);
     else

@@ -11,9 +11,6 @@
 #include "harness.h"
 #include "projection.h"
 
-/* A max that keeps a NaN, so that a NaN error fails its check. */
-static double nmax(double a, double b) { return (isnan(a) || isnan(b)) ? NAN : a > b ? a : b; }
-
 static pv_soil paper_soil(void)
 {
     pv_soil s = {.lambda = 14e6, .mu = 6e6, .rho = 1816, .rho_f = 1000, .m = 2500,
@@ -44,8 +41,8 @@ static void test_static_point(void)
         double worst = 0, scale = 0;
         for (int i = 0; i < 4; i++)
             for (int j = 0; j < 4; j++) {
-                worst = nmax(worst, cabs(Gm[i][j] - conj(G[i][j])));
-                scale = nmax(scale, cabs(G[i][j]));
+                worst = pvt_max(worst, cabs(Gm[i][j] - conj(G[i][j])));
+                scale = pvt_max(scale, cabs(G[i][j]));
             }
         snprintf(name, sizeof name, "static/reality/%s", pv_hydraulic_name(h));
         CHECK(name, worst <= 1e-15 * scale, "|G(-k, 0) - conj G(k, 0)| = %.3g of %.3g", worst, scale);
@@ -81,7 +78,7 @@ static void test_mode_transforms_near_roots(void)
             /* f = int cos(pm y) e^{-ipy} dy (real), g = -i int sin(pm y) sin(p y) dy */
             double ef = fabs(pv_mode_f(m, a, p) - (double)fi);
             double eg = cabs(pv_mode_g(m, a, p) - (-I * (double)gi));
-            worst = nmax(worst, nmax(ef, eg) / a);
+            worst = pvt_max(worst, pvt_max(ef, eg) / a);
         }
     }
     /* 3-point Gauss on 64 panels of an integrand with |p| a <= 5: error ~1e-10 */
@@ -116,10 +113,10 @@ static void test_quadrature_accuracy(void)
         CHECK("accuracy/computed", rc2 == 0 && rc4 == 0, "%s", err.msg);
         double mc = 0, dc = 0;
         for (size_t i = 0; i < lc; i++) {
-            mc = nmax(mc, cabs(C4[i]));
-            dc = nmax(dc, cabs(C2[i] - C4[i]));
+            mc = pvt_max(mc, cabs(C4[i]));
+            dc = pvt_max(dc, cabs(C2[i] - C4[i]));
         }
-        worst_c = nmax(worst_c, dc / mc);
+        worst_c = pvt_max(worst_c, dc / mc);
         /* receivers: [hyd][receiver][component 4][input 3M]; per receiver and component */
         size_t N = pv_proj_size(8);
         /* per receiver: the displacements together, the pore pressure apart
@@ -131,8 +128,8 @@ static void test_quadrature_accuracy(void)
                     for (size_t i = grp ? 3 : 0; i < (grp ? 4u : 3u); i++) {
                         const double complex *a2 = R2 + ((h * nr + r) * 4 + i) * N, *a4 = R4 + ((h * nr + r) * 4 + i) * N;
                         for (size_t j = 0; j < N; j++) {
-                            m = nmax(m, cabs(a4[j]));
-                            d = nmax(d, cabs(a2[j] - a4[j]));
+                            m = pvt_max(m, cabs(a4[j]));
+                            d = pvt_max(d, cabs(a2[j] - a4[j]));
                         }
                     }
                     if (getenv("PVT_VERBOSE"))
@@ -141,11 +138,11 @@ static void test_quadrature_accuracy(void)
                     if (!(m > 1e-30) || (grp && rc[r].z == 0 && h == 0))
                         continue; /* pf = 0 on the drained surface: nothing to compare */
                     if (rc[r].z == 0 && fabs(rc[r].y) == gc.proj.a)
-                        worst_e = nmax(worst_e, d / m);
+                        worst_e = pvt_max(worst_e, d / m);
                     else if (rc[r].z == 0)
-                        worst_s = nmax(worst_s, d / m);
+                        worst_s = pvt_max(worst_s, d / m);
                     else
-                        worst_d = nmax(worst_d, d / m);
+                        worst_d = pvt_max(worst_d, d / m);
                 }
         free(C2);
         free(C4);
@@ -185,10 +182,10 @@ static void test_reciprocity(void)
                 double scale = 0, d = 0;
                 for (int i = 0; i < 3; i++)
                     for (int j = 0; j < 3; j++) {
-                        scale = nmax(scale, cabs(G[i][j]));
-                        d = nmax(d, cabs(G[i][j] - Gm[j][i]));
+                        scale = pvt_max(scale, cabs(G[i][j]));
+                        d = pvt_max(d, cabs(G[i][j] - Gm[j][i]));
                     }
-                worst = nmax(worst, d / scale);
+                worst = pvt_max(worst, d / scale);
             }
         }
         char name[64];
