@@ -48,6 +48,13 @@ if command -v script >/dev/null 2>&1 && script -qec true /dev/null </dev/null >/
     script -qec "pvgen n1=3" /dev/null </dev/null >tty.out 2>&1; rc=$?
     [ $rc -eq 2 ] && has tty.out "standard output is a terminal" && pass tty-stdout-refused ||
         fail tty-stdout-refused "status $rc: $(head -c 200 tty.out)"
+    # every tool that reads frames, bare on a terminal, prints its help (pvload too,
+    # though print=y reads nothing); pvkernel and pvgen refuse the terminal as output
+    for t in pvcouple pvload pvifft pvstat pvinfo pvdump pvcat; do
+        script -qec "$t" /dev/null </dev/null >tty.out 2>&1; rc=$?
+        [ $rc -eq 2 ] && has tty.out "usage: $t" && pass tty-bare-help/$t ||
+            fail tty-bare-help/$t "status $rc: $(head -c 200 tty.out)"
+    done
     pvgen > g.pv
     script -qec "pvinfo g.pv" /dev/null </dev/null >tty.out 2>&1; rc=$?
     [ $rc -eq 0 ] && has tty.out "1 frame" && pass tty-with-file-runs ||
