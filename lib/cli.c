@@ -2,6 +2,7 @@
  * words, par= files, positional input files, units, ranges, suggestions. */
 #include "cli.h"
 #include "cli_priv.h"
+#include "textfile.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -12,7 +13,6 @@
 #include <strings.h>
 
 #define PAR_DEPTH_MAX 4
-#define PAR_FILE_MAX ((size_t)1 << 20)
 #define LIST_MAX 1000000
 
 size_t pv_edit_distance(const char *a, const char *b)
@@ -188,27 +188,10 @@ static int take_line(pv_args *a, char *line, const char *origin, int depth, pv_e
 
 static int read_par_file(pv_args *a, const char *path, int depth, pv_err *err)
 {
-    FILE *fp = fopen(path, "r");
-    if (!fp)
-        return pv_fail(err, PV_ERR_USAGE, "par=%s: cannot open: %s", path, strerror(errno));
-    char *buf = malloc(PAR_FILE_MAX + 1);
-    if (!buf) {
-        fclose(fp);
-        return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
-    }
-    size_t n = fread(buf, 1, PAR_FILE_MAX + 1, fp);
-    int bad = ferror(fp);
-    fclose(fp);
-    if (bad || n > PAR_FILE_MAX) {
-        free(buf);
-        return pv_fail(err, PV_ERR_USAGE, "par=%s: %s", path,
-                       bad ? "read error" : "larger than 1 MiB");
-    }
-    buf[n] = '\0';
-    if (memchr(buf, '\0', n)) {
-        free(buf);
-        return pv_fail(err, PV_ERR_USAGE, "par=%s: not a text file", path);
-    }
+    char what[300], *buf;
+    snprintf(what, sizeof what, "par=%s", path);
+    if (pv_text_file_read(path, what, &buf, err))
+        return -1;
     int rc = 0;
     size_t lineno = 1;
     for (char *line = buf; line && rc == 0; lineno++) {

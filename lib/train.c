@@ -13,8 +13,8 @@
 #include "cli.h"
 #include "frame.h"
 #include "limits.h"
+#include "textfile.h"
 
-#define TRAIN_FILE_MAX ((size_t)1 << 20)
 
 void pv_train_free(pv_train *t)
 {
@@ -309,30 +309,10 @@ int pv_train_parse(const char *text, const char *fname, pv_train *t, pv_err *err
 int pv_train_read_file(const char *path, pv_train *t, pv_err *err)
 {
     memset(t, 0, sizeof *t);
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return pv_fail(err, PV_ERR_USAGE, "cannot open train file '%s': %s", path, strerror(errno));
-    char *buf = malloc(TRAIN_FILE_MAX + 1);
-    if (!buf) {
-        fclose(fp);
-        return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
-    }
-    size_t n = fread(buf, 1, TRAIN_FILE_MAX + 1, fp);
-    int rerr = ferror(fp);
-    fclose(fp);
-    if (rerr) {
-        free(buf);
-        return pv_fail(err, PV_ERR_RUNTIME, "cannot read train file '%s'", path);
-    }
-    if (n > TRAIN_FILE_MAX) {
-        free(buf);
-        return pv_fail(err, PV_ERR_USAGE, "train file '%s' is larger than 1 MiB", path);
-    }
-    buf[n] = '\0';
-    if (memchr(buf, '\0', n)) {
-        free(buf);
-        return pv_fail(err, PV_ERR_USAGE, "train file '%s' is not text", path);
-    }
+    char what[300], *buf;
+    snprintf(what, sizeof what, "train file '%s'", path);
+    if (pv_text_file_read(path, what, &buf, err))
+        return -1;
     int rc = pv_train_parse(buf, path, t, err);
     free(buf);
     return rc;

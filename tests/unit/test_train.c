@@ -52,7 +52,7 @@ int main(void)
     CHECK("bad-units", parse_fails("units t\n", "t.train:1: 'units' must be N, kN or MN", m), "%s", m);
     CHECK("bad-load", parse_fails("0 5MPa\n", "t.train:1: bad axle load '5MPa'", m), "%s", m);
     CHECK("missing-file", pv_train_read_file("/nonexistent/x.train", &t, &err) != 0 &&
-                              strstr(err.msg, "cannot open train file '/nonexistent/x.train'"), "%s", err.msg);
+                              strstr(err.msg, "train file '/nonexistent/x.train': cannot open"), "%s", err.msg);
     CHECK("unknown-preset", pv_train_get("ice9", &t, &err) != 0 && strstr(err.msg, "unknown train 'ice9'"), "%s", err.msg);
 
     /* presets: valid, and the geometry of docs/TRAINS.md */
