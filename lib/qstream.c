@@ -7,8 +7,8 @@
 
 /* Keys that differ from one q frame of a case to the next. */
 static const char *const PV_FRAME_KEYS[] = {
-    "q", "omega", "q.index", "q.shard", "part", "quadrature.nodes", "units",
-    "couple.fz_ground", "couple.rcond", PV_META_CASE_ID, NULL,
+    PV_KEY_Q, PV_KEY_OMEGA, PV_KEY_Q_INDEX, PV_KEY_Q_SHARD, PV_KEY_PART, "quadrature.nodes",
+    PV_KEY_UNITS, "couple.fz_ground", "couple.rcond", PV_KEY_CASE_ID, NULL,
 };
 
 int pv_meta_is_frame_key(const char *key)
@@ -105,19 +105,46 @@ static int parse_shard(const char *s, long count, long *k, long *n)
 
 static long block_lo(long count, long k, long n) { return (long)((int64_t)count * k / n); }
 
+int pv_meta_put_qframe(pv_meta *m, const pv_qframe *f)
+{
+    int rc = pv_meta_set(m, PV_KEY_Q, "%.17g", f->q);
+    rc |= pv_meta_set(m, PV_KEY_OMEGA, "%.17g", f->omega);
+    rc |= pv_meta_set(m, PV_KEY_Q_INDEX, "%ld", f->index);
+    rc |= pv_meta_set(m, PV_KEY_Q_COUNT, "%ld", f->count);
+    if (f->dq > 0) rc |= pv_meta_set(m, PV_KEY_Q_DQ, "%.17g", f->dq);
+    if (f->shards > 1) rc |= pv_meta_set(m, PV_KEY_Q_SHARD, "%ld/%ld", f->shard, f->shards);
+    return rc ? -1 : 0;
+}
+
+int pv_meta_get_qframe(const pv_meta *m, pv_qframe *f, pv_err *err)
+{
+    memset(f, 0, sizeof *f);
+    f->shards = 1;
+    if (pv_meta_get_long(m, PV_KEY_Q_COUNT, &f->count) || f->count < 1 || f->count > PV_QCOUNT_MAX)
+        return pv_fail(err, PV_ERR_FORMAT, "bad or missing '%s' (1 .. %ld)", PV_KEY_Q_COUNT,
+                       (long)PV_QCOUNT_MAX);
+    if (pv_meta_get_long(m, PV_KEY_Q_INDEX, &f->index) || f->index < 0 || f->index >= f->count)
+        return pv_fail(err, PV_ERR_FORMAT, "bad or missing '%s' (0 .. q.count - 1 = %ld)",
+                       PV_KEY_Q_INDEX, f->count - 1);
+    if (pv_meta_get_double(m, PV_KEY_Q, &f->q) || pv_meta_get_double(m, PV_KEY_OMEGA, &f->omega))
+        return pv_fail(err, PV_ERR_FORMAT, "bad or missing '%s' or '%s'", PV_KEY_Q, PV_KEY_OMEGA);
+    if (pv_meta_get(m, PV_KEY_Q_DQ) && (pv_meta_get_double(m, PV_KEY_Q_DQ, &f->dq) || !(f->dq > 0)))
+        return pv_fail(err, PV_ERR_FORMAT, "'%s' is not a number > 0", PV_KEY_Q_DQ);
+    const char *sh = pv_meta_get(m, PV_KEY_Q_SHARD);
+    if (sh && parse_shard(sh, f->count, &f->shard, &f->shards))
+        return pv_fail(err, PV_ERR_FORMAT, "%s='%s' is not k/n with 0 <= k < n <= q.count",
+                       PV_KEY_Q_SHARD, sh);
+    return 0;
+}
+
 int pv_qtrack_add(pv_qtrack *t, const pv_meta *m, const char *what, long *qindex, pv_err *err)
 {
-    long qc, qi, k = 0, n = 1;
-    if (pv_meta_get_long(m, "q.count", &qc) || qc < 1 || qc > PV_QCOUNT_MAX)
-        return pv_fail(err, PV_ERR_FORMAT, "%s: bad or missing 'q.count' (1 .. %ld)", what,
-                       PV_QCOUNT_MAX);
-    if (pv_meta_get_long(m, "q.index", &qi) || qi < 0 || qi >= qc)
-        return pv_fail(err, PV_ERR_FORMAT, "%s: bad or missing 'q.index' (0 .. q.count - 1 = %ld)",
-                       what, qc - 1);
-    const char *sh = pv_meta_get(m, "q.shard");
-    if (sh && parse_shard(sh, qc, &k, &n))
-        return pv_fail(err, PV_ERR_FORMAT, "%s: q.shard='%s' is not k/n with 0 <= k < n <= q.count",
-                       what, sh);
+    pv_qframe qf;
+    pv_err e = {0};
+    if (pv_meta_get_qframe(m, &qf, &e))
+        return pv_fail(err, e.cls, "%s: %s", what, e.msg);
+    long qc = qf.count, qi = qf.index, k = qf.shard, n = qf.shards;
+    const char *sh = pv_meta_get(m, PV_KEY_Q_SHARD);
     if (qi < block_lo(qc, k, n) || qi >= block_lo(qc, k + 1, n))
         return pv_fail(err, PV_ERR_FORMAT, "%s: q.index %ld lies outside shard %ld/%ld", what, qi, k, n);
     uint64_t fp = pv_case_fingerprint(m);

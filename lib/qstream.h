@@ -18,9 +18,23 @@
 
 #include <stdint.h>
 
+#include "chainkeys.h"
 #include "frame.h"
 
-#define PV_META_CASE_ID "case.id"
+#define PV_META_CASE_ID PV_KEY_CASE_ID
+
+/* What a q frame says of itself, read and checked in one place. */
+typedef struct {
+    double q, omega;
+    double dq;         /* 0: absent (an explicit q list) */
+    long index, count; /* 0 <= index < count <= PV_NQ_MAX */
+    long shard, shards; /* 0/1 when unsharded */
+} pv_qframe;
+
+/* Writes q, omega, q.index, q.count, q.dq (if > 0) and q.shard (if shards > 1). */
+int pv_meta_put_qframe(pv_meta *m, const pv_qframe *f);
+/* Reads and checks them; the message names the key that is missing or bad. */
+int pv_meta_get_qframe(const pv_meta *m, pv_qframe *f, pv_err *err);
 
 /* 1 for a key that varies between the q frames of one case. */
 int pv_meta_is_frame_key(const char *key);

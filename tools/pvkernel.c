@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "casemeta.h"
+#include "chainkeys.h"
 #include "ground.h"
 #include "limits.h"
 #include "qstream.h"
@@ -83,7 +84,10 @@ typedef struct {
     size_t np, nz;
     int fixed_freq;
     double freq_w;
-    size_t shard, shards;
+    double *qs;    /* the q values of the whole grid (owned) */
+    size_t nq;
+    double dq;     /* grid spacing; 0 for an explicit q list */
+    size_t shard, shards, q_lo, q_hi; /* this process's block [q_lo, q_hi) */
 } job;
 
 typedef struct {
@@ -138,17 +142,14 @@ static const char *const comp16[16] = {"ux.tx", "ux.ty", "ux.tz", "ux.h", "uy.tx
                                        "uy.tz", "uy.h",  "uz.tx", "uz.ty", "uz.tz", "uz.h",
                                        "pf.tx", "pf.ty", "pf.tz", "pf.h"};
 
-static void put_common(pv_frame *f, const job *jb, double q, size_t iq, size_t nq, double dq)
+static void put_common(pv_frame *f, const job *jb, double q, size_t iq)
 {
     pv_meta_put_soil(&f->meta, &jb->gc.soil, jb->soil_name);
     pv_meta_put_case(&f->meta, &jb->gc);
-    double w = jb->fixed_freq ? jb->freq_w : jb->gc.Omega + q * jb->gc.V;
-    pv_meta_set(&f->meta, "q", "%.17g", q);
-    pv_meta_set(&f->meta, "omega", "%.17g", w);
-    pv_meta_set(&f->meta, "q.index", "%zu", iq);
-    pv_meta_set(&f->meta, "q.count", "%zu", nq);
-    if (dq > 0) pv_meta_set(&f->meta, "q.dq", "%.17g", dq);
-    if (jb->shards > 1) pv_meta_set(&f->meta, "q.shard", "%zu/%zu", jb->shard, jb->shards);
+    pv_qframe qf = {.q = q, .omega = jb->fixed_freq ? jb->freq_w : jb->gc.Omega + q * jb->gc.V,
+                    .dq = jb->dq, .index = (long)iq, .count = (long)jb->nq,
+                    .shard = (long)jb->shard, .shards = (long)jb->shards};
+    pv_meta_put_qframe(&f->meta, &qf);
     pv_meta_set(&f->meta, "convention", "exp(i(qx+py-wt)), z down, tractions on the ground");
     pv_tool_history(&tool, f);
     pv_case_stamp(&f->meta);
@@ -246,14 +247,12 @@ static int soil_from_args(const pv_args *a, pv_soil *s, const char **name, pv_er
     return pv_soil_check(s, err);
 }
 
-int main(int argc, char **argv)
+/* The case: soil, load, footprint, hydraulic cases, raw mode. */
+static void parse_case(const pv_args *a, job *jb)
 {
-    pv_args *a = pv_tool_start(&tool, argc, argv);
     pv_err err = {0};
-    job jb;
-    memset(&jb, 0, sizeof jb);
-    pv_ground_case *gc = &jb.gc;
-    if (soil_from_args(a, &gc->soil, &jb.soil_name, &err)) pv_tool_die(&tool, &err);
+    pv_ground_case *gc = &jb->gc;
+    if (soil_from_args(a, &gc->soil, &jb->soil_name, &err)) pv_tool_die(&tool, &err);
     gc->V = pv_get_double(a, "speed");
     gc->Omega = 2 * M_PI * pv_get_double(a, "f0");
     gc->proj.a = pv_get_double(a, "ae");
@@ -261,163 +260,204 @@ int main(int argc, char **argv)
     gc->proj.accuracy = (int)pv_get_int(a, "accuracy");
     if (pv_parse_hydraulic_list(pv_get_string(a, "hydraulic"), gc->hyd, &gc->nhyd, &err))
         pv_tool_die(&tool, &err);
-    jb.raw = pv_get_bool(a, "raw");
+    jb->raw = pv_get_bool(a, "raw");
     if (pv_is_set(a, "freq")) {
-        jb.fixed_freq = 1;
-        jb.freq_w = 2 * M_PI * pv_get_double(a, "freq");
+        jb->fixed_freq = 1;
+        jb->freq_w = 2 * M_PI * pv_get_double(a, "freq");
     }
+    if (jb->raw) {
+        jb->np = pv_get_list(a, "p", &jb->praw);
+        jb->nz = pv_get_list(a, "zraw", &jb->zraw);
+        if (!jb->np || !jb->nz) pv_tool_fail(&tool, PV_ERR_USAGE, "raw=y needs p and zraw lists");
+    }
+}
 
-    /* receivers: surface offsets, then depths under the centre line */
-    const double *ys, *zs;
-    const double *pys, *pzs;
+/* Receivers: surface offsets, then depths under the centre line, then (py, pz)
+ * pairs; each once, since downstream tools tell them apart by name. */
+static pv_receiver *parse_receivers(const pv_args *a, size_t *nr)
+{
+    const double *ys, *zs, *pys, *pzs;
     size_t ny = pv_get_list(a, "y", &ys), nz = pv_get_list(a, "z", &zs);
     size_t npy = pv_get_list(a, "py", &pys), npz = pv_get_list(a, "pz", &pzs);
     if (npy != npz)
         pv_tool_fail(&tool, PV_ERR_USAGE, "py has %zu values and pz %zu: they pair up", npy, npz);
-    if (ny + nz + npy > PV_RECEIVERS_MAX)
-        pv_tool_fail(&tool, PV_ERR_USAGE, "%zu receivers (y=, z=, py=/pz= together): at most %d",
-                     ny + nz + npy, PV_RECEIVERS_MAX);
-    pv_receiver *rc = pv_tool_alloc(&tool, ny + nz + npy + 1, sizeof *rc);
+    size_t n = ny + nz + npy;
+    if (n > PV_RECEIVERS_MAX)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%zu receivers (y=, z=, py=/pz= together): at most %d", n,
+                     PV_RECEIVERS_MAX);
+    pv_receiver *rc = pv_tool_alloc(&tool, n + 1, sizeof *rc);
     for (size_t i = 0; i < ny; i++) rc[i] = (pv_receiver){ys[i], 0.0};
     for (size_t i = 0; i < nz; i++) rc[ny + i] = (pv_receiver){0.0, zs[i]};
     for (size_t i = 0; i < npy; i++) rc[ny + nz + i] = (pv_receiver){pys[i], pzs[i]};
-    gc->nr = ny + nz + npy;
-    /* a receiver given twice (e.g. z=0 beside the surface's y=0) would make
-     * two identically named receivers that downstream tools cannot tell apart;
-     * names print the shortest exact form, so distinct receivers never collide */
-    for (size_t i = 0; i < gc->nr; i++)
-        for (size_t j = i + 1; j < gc->nr; j++)
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = i + 1; j < n; j++)
             if (rc[i].y == rc[j].y && rc[i].z == rc[j].z)
                 pv_tool_fail(&tool, PV_ERR_USAGE,
                              "receiver (y=%.17g, z=%.17g) is given twice (y=, z=, py=/pz= together)",
                              rc[i].y, rc[i].z);
-    gc->rc = rc;
-    if (jb.raw) {
-        jb.np = pv_get_list(a, "p", &jb.praw);
-        jb.nz = pv_get_list(a, "zraw", &jb.zraw);
-        if (!jb.np || !jb.nz) pv_tool_fail(&tool, PV_ERR_USAGE, "raw=y needs p and zraw lists");
-    }
-    check_sizes(&jb);
+    *nr = n;
+    return rc;
+}
 
-    /* the q values: explicit list or the grid, then this shard's block */
+/* The q values: an explicit list or the grid; refuses the singular static
+ * point; then this shard's block. */
+static void make_grid(const pv_args *a, job *jb)
+{
+    pv_err err = {0};
+    const pv_ground_case *gc = &jb->gc;
     const double *qlist;
     size_t nq = pv_get_list(a, "q", &qlist);
-    pv_qgrid grid = {0};
-    double *qs;
     if (nq) {
-        qs = pv_tool_alloc(&tool, nq, sizeof *qs);
-        memcpy(qs, qlist, nq * sizeof *qs);
+        jb->qs = pv_tool_alloc(&tool, nq, sizeof *jb->qs);
+        memcpy(jb->qs, qlist, nq * sizeof *jb->qs);
     } else {
+        pv_qgrid grid = {0};
         double T = pv_get_double(a, "window");
         if (T == 0) T = 300.0 / gc->V + 4.0;
-        if (pv_qgrid_default(gc->V, T, pv_get_double(a, "fmax"), &grid, &err))
-            pv_tool_die(&tool, &err);
+        if (pv_qgrid_default(gc->V, T, pv_get_double(a, "fmax"), &grid, &err)) pv_tool_die(&tool, &err);
         if (pv_get_int(a, "nq") > 0) grid.nq = (size_t)pv_get_int(a, "nq");
         nq = grid.nq;
-        qs = pv_tool_alloc(&tool, nq, sizeof *qs);
-        for (size_t i = 0; i < nq; i++) qs[i] = pv_qgrid_at(&grid, i);
+        jb->dq = grid.dq;
+        jb->qs = pv_tool_alloc(&tool, nq, sizeof *jb->qs);
+        for (size_t i = 0; i < nq; i++) jb->qs[i] = pv_qgrid_at(&grid, i);
     }
+    jb->nq = nq;
     /* w = 0 is a regular static point unless k = |(q, p)| = 0 as well */
+    int p_zero = !jb->raw;
+    for (size_t j = 0; jb->raw && j < jb->np; j++) p_zero |= jb->praw[j] == 0.0;
     for (size_t i = 0; i < nq; i++) {
-        double w = jb.fixed_freq ? jb.freq_w : gc->Omega + qs[i] * gc->V;
-        int p_zero = !jb.raw;
-        for (size_t j = 0; jb.raw && j < jb.np; j++) p_zero |= jb.praw[j] == 0.0;
-        if (w == 0.0 && qs[i] == 0.0 && p_zero)
+        double w = jb->fixed_freq ? jb->freq_w : gc->Omega + jb->qs[i] * gc->V;
+        if (w == 0.0 && jb->qs[i] == 0.0 && p_zero)
             pv_tool_fail(&tool, PV_ERR_USAGE,
                          "q[%zu] = 0 with w = 0: the static %s load is singular there; use a grid "
-                         "that avoids q = 0", i, jb.raw ? "point" : "line");
+                         "that avoids q = 0", i, jb->raw ? "point" : "line");
     }
-    size_t shards = (size_t)pv_get_int(a, "shards"), shard = (size_t)pv_get_int(a, "shard");
-    if (shard >= shards) pv_tool_fail(&tool, PV_ERR_USAGE, "shard=%zu must be below shards=%zu", shard, shards);
-    if (shards > nq) pv_tool_fail(&tool, PV_ERR_USAGE, "shards=%zu exceeds the %zu q samples", shards, nq);
-    jb.shard = shard;
-    jb.shards = shards;
-    size_t q_lo = nq * shard / shards, q_hi = nq * (shard + 1) / shards;
+    jb->shards = (size_t)pv_get_int(a, "shards");
+    jb->shard = (size_t)pv_get_int(a, "shard");
+    if (jb->shard >= jb->shards)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "shard=%zu must be below shards=%zu", jb->shard, jb->shards);
+    if (jb->shards > nq)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "shards=%zu exceeds the %zu q samples", jb->shards, nq);
+    jb->q_lo = nq * jb->shard / jb->shards;
+    jb->q_hi = nq * (jb->shard + 1) / jb->shards;
+}
 
-    size_t lenC = jb.raw ? 0 : pv_ground_compliance_len(gc);
-    size_t lenR = jb.raw ? 16 * jb.np * jb.nz * gc->nhyd : pv_ground_receivers_len(gc);
+/* Receiver names, "y<y>:z<z>", as one block of strings. */
+static void set_receiver_axis(pv_frame *f, int axis, const pv_ground_case *gc)
+{
+    char **names = pv_tool_alloc(&tool, gc->nr, sizeof *names);
+    char *buf = pv_tool_alloc(&tool, gc->nr, PV_RECEIVER_NAME_MAX);
+    for (size_t r = 0; r < gc->nr; r++) {
+        names[r] = buf + PV_RECEIVER_NAME_MAX * r;
+        pv_receiver_name(names[r], gc->rc[r].y, gc->rc[r].z);
+    }
+    pv_frame_set_axis_labels(f, axis, "receiver", gc->nr, (const char *const *)names);
+    free(names);
+    free(buf);
+}
+
+static void write_frame(pv_writer *wr, pv_frame *f)
+{
+    pv_err err = {0};
+    if (pv_write(wr, f, &err)) pv_tool_die(&tool, &err);
+    pv_frame_free(f);
+}
+
+/* raw=y: one kernel frame of G(q, p, z) per q. */
+static void write_raw(pv_writer *wr, const job *jb, const work *wk, size_t iq, size_t len)
+{
+    pv_err err = {0};
+    pv_frame f;
+    if (pv_frame_init(&f, PV_KIND_KERNEL, PV_C128, len, &err)) pv_tool_die(&tool, &err);
+    memcpy(f.data, wk->R, len * sizeof(double complex));
+    pv_frame_set_axis_labels(&f, 1, "component", 16, comp16);
+    pv_frame_set_axis_coords(&f, 2, "p", jb->np, jb->praw, "1/m");
+    pv_frame_set_axis_coords(&f, 3, "z", jb->nz, jb->zraw, "m");
+    set_hyd_axis(&f, 4, &jb->gc);
+    put_common(&f, jb, wk->q, iq);
+    pv_meta_set(&f.meta, PV_KEY_UNITS, "u: m per Pa of traction (m per m of w_z / Pa of p_f for h); pf: Pa per Pa");
+    write_frame(wr, &f);
+}
+
+/* Projected: the compliance frame, then the receivers frame, of one q. */
+static void write_ground(pv_writer *wr, const job *jb, const work *wk, size_t iq, size_t lenC,
+                         size_t lenR)
+{
+    pv_err err = {0};
+    const pv_ground_case *gc = &jb->gc;
+    pv_frame f;
+    if (pv_frame_init(&f, PV_KIND_GROUND, PV_C128, lenC, &err)) pv_tool_die(&tool, &err);
+    memcpy(f.data, wk->C, lenC * sizeof(double complex));
+    set_mode_axis(&f, 1, "input", gc->proj.M);
+    set_mode_axis(&f, 2, "output", gc->proj.M);
+    set_hyd_axis(&f, 3, gc);
+    put_common(&f, jb, wk->q, iq);
+    pv_meta_set(&f.meta, PV_KEY_PART, "compliance");
+    pv_meta_set(&f.meta, "quadrature.nodes", "%zu", wk->nodes);
+    pv_meta_set(&f.meta, PV_KEY_UNITS, "m^2 per Pa: int u_i psi_m' dy per unit modal traction");
+    write_frame(wr, &f);
+    if (pv_frame_init(&f, PV_KIND_GROUND, PV_C128, lenR ? lenR : 1, &err)) pv_tool_die(&tool, &err);
+    if (lenR) {
+        static const char *const comp4[4] = {"ux", "uy", "uz", "pf"};
+        memcpy(f.data, wk->R, lenR * sizeof(double complex));
+        set_mode_axis(&f, 1, "input", gc->proj.M);
+        pv_frame_set_axis_labels(&f, 2, "component", 4, comp4);
+        set_receiver_axis(&f, 3, gc);
+        set_hyd_axis(&f, 4, gc);
+    } else {
+        pv_frame_set_axis(&f, 1, "none", 1, 0, 1, "");
+    }
+    put_common(&f, jb, wk->q, iq);
+    pv_meta_set(&f.meta, PV_KEY_PART, "receivers");
+    pv_meta_set(&f.meta, PV_KEY_UNITS, "u: m per Pa, pf: Pa per Pa of modal traction");
+    write_frame(wr, &f);
+}
+
+/* Runs nb workers on the q values from base, worker 0 on this thread; a
+ * thread that cannot start is an error. */
+static void run_block(work *wk, pthread_t *th, int nb, int nth, const job *jb, size_t base)
+{
+    int started = 0, ec = 0;
+    for (int t = 0; t < nb; t++) wk[t].q = jb->qs[base + t];
+    for (int t = 1; t < nb && !ec; t++)
+        if ((ec = pthread_create(&th[t], NULL, run_one, &wk[t])) == 0) started = t;
+    if (!ec) run_one(&wk[0]);
+    for (int t = 1; t <= started; t++) pthread_join(th[t], NULL);
+    if (ec)
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "cannot start worker thread %d of threads=%d: %s "
+                     "(lower threads=)", started + 1, nth, strerror(ec));
+    for (int t = 0; t < nb; t++)
+        if (wk[t].rc) pv_tool_die(&tool, &wk[t].err);
+}
+
+/* Computes this shard's q block, nth at a time, writing each q's frames in order. */
+static void run(const pv_args *a, const job *jb)
+{
+    pv_err err = {0};
+    size_t lenC = jb->raw ? 0 : pv_ground_compliance_len(&jb->gc);
+    size_t lenR = jb->raw ? 16 * jb->np * jb->nz * (size_t)jb->gc.nhyd : pv_ground_receivers_len(&jb->gc);
+    size_t nblock = jb->q_hi - jb->q_lo;
     int nth = (int)pv_get_int(a, "threads");
-    if ((size_t)nth > q_hi - q_lo) nth = q_hi > q_lo ? (int)(q_hi - q_lo) : 1; /* idle threads buy nothing */
+    if ((size_t)nth > nblock) nth = nblock ? (int)nblock : 1; /* idle threads buy nothing */
     check_address_space(nth, lenC, lenR);
     work *wk = pv_tool_alloc(&tool, (size_t)nth, sizeof *wk);
     for (int t = 0; t < nth; t++) {
-        wk[t].jb = &jb;
+        wk[t].jb = jb;
         wk[t].C = lenC ? pv_tool_alloc(&tool, lenC, sizeof(double complex)) : NULL;
         wk[t].R = lenR ? pv_tool_alloc(&tool, lenR, sizeof(double complex)) : NULL;
     }
+    pthread_t *th = pv_tool_alloc(&tool, (size_t)nth, sizeof *th);
     pv_tool_refuse_terminal_output(&tool);
     pv_writer *wr = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
     if (!wr) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
     int verbose = pv_get_bool(a, "verbose") ? 1 : 0;
-    pthread_t *th = pv_tool_alloc(&tool, (size_t)nth, sizeof *th);
-    for (size_t base = q_lo; base < q_hi; base += nth) {
-        int nb = (int)((q_hi - base) < (size_t)nth ? q_hi - base : (size_t)nth);
-        int started = 0, ec = 0;
-        for (int t = 0; t < nb; t++) wk[t].q = qs[base + t];
-        /* worker 0 runs on this thread; a thread that cannot start is an error */
-        for (int t = 1; t < nb && !ec; t++)
-            if ((ec = pthread_create(&th[t], NULL, run_one, &wk[t])) == 0) started = t;
-        if (!ec) run_one(&wk[0]);
-        for (int t = 1; t <= started; t++) pthread_join(th[t], NULL);
-        if (ec)
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "cannot start worker thread %d of threads=%d: %s "
-                         "(lower threads=)", started + 1, nth, strerror(ec));
+    for (size_t base = jb->q_lo; base < jb->q_hi; base += (size_t)nth) {
+        int nb = (int)((jb->q_hi - base) < (size_t)nth ? jb->q_hi - base : (size_t)nth);
+        run_block(wk, th, nb, nth, jb, base);
         for (int t = 0; t < nb; t++) {
-            if (wk[t].rc) pv_tool_die(&tool, &wk[t].err);
-            size_t iq = base + t;
-            pv_frame f;
-            if (jb.raw) {
-                if (pv_frame_init(&f, PV_KIND_KERNEL, PV_C128, lenR, &err)) pv_tool_die(&tool, &err);
-                memcpy(f.data, wk[t].R, lenR * sizeof(double complex));
-                pv_frame_set_axis_labels(&f, 1, "component", 16, comp16);
-                if (jb.np > 1 && fabs(jb.praw[1] - jb.praw[0]) > 0)
-                    pv_frame_set_axis_coords(&f, 2, "p", jb.np, jb.praw, "1/m");
-                else
-                    pv_frame_set_axis_coords(&f, 2, "p", jb.np, jb.praw, "1/m");
-                pv_frame_set_axis_coords(&f, 3, "z", jb.nz, jb.zraw, "m");
-                set_hyd_axis(&f, 4, gc);
-                put_common(&f, &jb, wk[t].q, iq, nq, grid.dq);
-                pv_meta_set(&f.meta, "units", "u: m per Pa of traction (m per m of w_z / Pa of p_f for h); pf: Pa per Pa");
-                if (pv_write(wr, &f, &err)) pv_tool_die(&tool, &err);
-                pv_frame_free(&f);
-            } else {
-                if (pv_frame_init(&f, PV_KIND_GROUND, PV_C128, lenC, &err)) pv_tool_die(&tool, &err);
-                memcpy(f.data, wk[t].C, lenC * sizeof(double complex));
-                set_mode_axis(&f, 1, "input", gc->proj.M);
-                set_mode_axis(&f, 2, "output", gc->proj.M);
-                set_hyd_axis(&f, 3, gc);
-                put_common(&f, &jb, wk[t].q, iq, nq, grid.dq);
-                pv_meta_set(&f.meta, "part", "compliance");
-                pv_meta_set(&f.meta, "quadrature.nodes", "%zu", wk[t].nodes);
-                pv_meta_set(&f.meta, "units", "m^2 per Pa: int u_i psi_m' dy per unit modal traction");
-                if (pv_write(wr, &f, &err)) pv_tool_die(&tool, &err);
-                pv_frame_free(&f);
-                if (pv_frame_init(&f, PV_KIND_GROUND, PV_C128, lenR ? lenR : 1, &err)) pv_tool_die(&tool, &err);
-                if (lenR) memcpy(f.data, wk[t].R, lenR * sizeof(double complex));
-                if (lenR) {
-                    static const char *const comp4[4] = {"ux", "uy", "uz", "pf"};
-                    set_mode_axis(&f, 1, "input", gc->proj.M);
-                    pv_frame_set_axis_labels(&f, 2, "component", 4, comp4);
-                    char **names = pv_tool_alloc(&tool, gc->nr, sizeof *names);
-                    char *buf = pv_tool_alloc(&tool, gc->nr, PV_RECEIVER_NAME_MAX);
-                    for (size_t r = 0; r < gc->nr; r++) {
-                        names[r] = buf + PV_RECEIVER_NAME_MAX * r;
-                        pv_receiver_name(names[r], gc->rc[r].y, gc->rc[r].z);
-                    }
-                    pv_frame_set_axis_labels(&f, 3, "receiver", gc->nr, (const char *const *)names);
-                    free(names);
-                    free(buf);
-                    set_hyd_axis(&f, 4, gc);
-                } else {
-                    pv_frame_set_axis(&f, 1, "none", 1, 0, 1, "");
-                }
-                put_common(&f, &jb, wk[t].q, iq, nq, grid.dq);
-                pv_meta_set(&f.meta, "part", "receivers");
-                pv_meta_set(&f.meta, "units", "u: m per Pa, pf: Pa per Pa of modal traction");
-                if (pv_write(wr, &f, &err)) pv_tool_die(&tool, &err);
-                pv_frame_free(&f);
-            }
-            pv_tool_progress(&tool, verbose ? 1 : 0, iq - q_lo + 1, q_hi - q_lo);
+            if (jb->raw) write_raw(wr, jb, &wk[t], base + t, lenR);
+            else write_ground(wr, jb, &wk[t], base + t, lenC, lenR);
+            pv_tool_progress(&tool, verbose, base + t - jb->q_lo + 1, nblock);
         }
     }
     if (pv_writer_close(wr, &err)) pv_tool_die(&tool, &err);
@@ -427,7 +467,20 @@ int main(int argc, char **argv)
     }
     free(wk);
     free(th);
-    free(qs);
+}
+
+int main(int argc, char **argv)
+{
+    pv_args *a = pv_tool_start(&tool, argc, argv);
+    job jb;
+    memset(&jb, 0, sizeof jb);
+    parse_case(a, &jb);
+    pv_receiver *rc = parse_receivers(a, &jb.gc.nr);
+    jb.gc.rc = rc;
+    check_sizes(&jb);
+    make_grid(a, &jb);
+    run(a, &jb);
+    free(jb.qs);
     free(rc);
     pv_args_free(a);
     pv_tool_finish(&tool);
