@@ -8,6 +8,7 @@
 
 #include "casemeta.h"
 #include "chainframe.h"
+#include "chainkeys.h"
 #include "limits.h"
 #include "qstream.h"
 #include "tool.h"
@@ -253,31 +254,33 @@ static void put_train_meta(pv_meta *m, const pv_train *t)
     free(v);
 }
 
-int main(int argc, char **argv)
+/* The train, with force= applied; print=y prints it and ends the run. */
+static void load_train(const pv_args *a, pv_train *train)
 {
-    pv_args *a = pv_tool_start(&tool, argc, argv);
     pv_err err = {0};
-    pv_train train;
-    if (pv_train_get(pv_get_string(a, "train"), &train, &err))
+    if (pv_train_get(pv_get_string(a, "train"), train, &err))
         pv_tool_die(&tool, &err);
     if (pv_is_set(a, "force")) {
         double F = pv_get_double(a, "force");
         if (!(F > 0))
             pv_tool_fail(&tool, PV_ERR_USAGE, "force=%g N: an axle load must be > 0", F);
-        for (size_t k = 0; k < train.n; k++)
-            train.ax[k].load = F;
+        for (size_t k = 0; k < train->n; k++)
+            train->ax[k].load = F;
     }
     if (pv_get_bool(a, "print")) {
-        size_t need = pv_train_format(&train, NULL, 0) + 1;
+        size_t need = pv_train_format(train, NULL, 0) + 1;
         char *buf = pv_tool_alloc(&tool, need, 1);
-        pv_train_format(&train, buf, need);
+        pv_train_format(train, buf, need);
         fputs(buf, stdout);
         free(buf);
-        pv_train_free(&train);
-        pv_args_free(a);
+        pv_train_free(train);
         pv_tool_finish(&tool);
     }
+}
 
+/* One input per harmonic, each with its amplitude and phase; returns their number. */
+static size_t open_inputs(const pv_args *a, int argc, input *in)
+{
     size_t nin = pv_args_nfiles(a) ? pv_args_nfiles(a) : 1;
     if (pv_args_nfiles(a) == 0 && isatty(STDIN_FILENO) && argc == 1) {
         pv_usage(&tool, stderr); /* a bare call on a terminal: the help, as every tool */
@@ -289,14 +292,10 @@ int main(int argc, char **argv)
                      tool.name);
     const double *amp, *phase;
     size_t namp = pv_get_list(a, "amp", &amp), nph = pv_get_list(a, "phase", &phase);
-    if (namp != nin || nph != nin) {
-        if (!(nin == 1 && namp == 1 && nph == 1))
-            pv_tool_fail(&tool, PV_ERR_USAGE,
-                         "%zu input streams need %zu values in amp= and phase= (got %zu and %zu)",
-                         nin, nin, namp, nph);
-    }
-    input in[MAX_INPUTS];
-    memset(in, 0, sizeof in);
+    if ((namp != nin || nph != nin) && !(nin == 1 && namp == 1 && nph == 1))
+        pv_tool_fail(&tool, PV_ERR_USAGE,
+                     "%zu input streams need %zu values in amp= and phase= (got %zu and %zu)", nin,
+                     nin, namp, nph);
     int stdin_used = 0;
     for (size_t i = 0; i < nin; i++) {
         const char *path = pv_args_nfiles(a) ? pv_args_file(a, i) : NULL;
@@ -310,118 +309,148 @@ int main(int argc, char **argv)
         double ph = phase[i] * M_PI / 180;
         in[i].A = amp[i] * (cos(ph) + I * sin(ph));
     }
+    return nin;
+}
+
+/* Checks that the inputs' frames of this step are one q of one grid; returns it. */
+static double lockstep_q(reference *ref, input *in, size_t nin, long frame_no, double *om)
+{
+    pv_err err = {0};
+    int first = frame_no == 0;
+    long qi0 = -1;
+    double q0 = 0;
+    for (size_t i = 0; i < nin; i++) {
+        check_frame(ref, &in[i], frame_no, first);
+        long qi;
+        char what[300];
+        snprintf(what, sizeof what, "%s frame %ld", in[i].name, frame_no);
+        if (pv_qtrack_add(&in[i].track, &in[i].f.meta, what, &qi, &err))
+            pv_tool_die(&tool, &err);
+        double q = need_num(&in[i].f, PV_KEY_Q, what);
+        if (i == 0) {
+            if (qi <= ref->last_index)
+                pv_tool_fail(&tool, PV_ERR_FORMAT,
+                             "%s: q.index %ld after %ld: frames must come in increasing q.index", what,
+                             qi, ref->last_index);
+            qi0 = qi;
+            q0 = q;
+        } else if (qi != qi0 || !(q == q0 || pv_same_number(q, q0, 1e-12))) {
+            pv_tool_fail(&tool, PV_ERR_FORMAT,
+                         "%s: q.index %ld (q = %.10g) where %s has q.index %ld (q = %.10g): "
+                         "not the same q grid", what, qi, q, in[0].name, qi0, q0);
+        }
+        om[i] = in[i].omega;
+    }
+    ref->last_index = qi0;
+    return q0;
+}
+
+/* L_h(q) = A_h S(q) H_h(q) over the harmonics, with the case and train metadata. */
+static void loaded_frame(const reference *ref, input *in, size_t nharm, const pv_train *train,
+                         double q, const double *om, const pv_args *a, pv_frame *out)
+{
+    pv_err err = {0};
+    size_t per = ref->nc * ref->nr;
+    if (pv_frame_init(out, PV_KIND_LOADED, PV_C128, per * ref->nh * nharm, &err))
+        pv_tool_die(&tool, &err);
+    double complex S = pv_train_sum(train, q), *o = out->data;
+    for (size_t k = 0; k < nharm; k++) {
+        const double complex *H = in[k].f.data;
+        size_t nh_in = in[k].f.count / per;
+        for (size_t h = 0; h < ref->nh; h++) {
+            size_t hs = (size_t)in[k].hidx[h];
+            if (hs >= nh_in)
+                pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: payload too short", in[k].name);
+            for (size_t e = 0; e < per; e++)
+                o[e + per * (h + ref->nh * k)] = in[k].A * S * H[e + per * hs];
+        }
+    }
+    static const char *const drop[] = {PV_KEY_UNITS, NULL};
+    if (pv_meta_copy_case(&out->meta, &in[0].f.meta, drop, 1))
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    pv_frame_set_axis_labels(out, 1, "component", ref->nc, (const char *const *)ref->comp.labels);
+    pv_frame_set_axis_labels(out, 2, "receiver", ref->nr, (const char *const *)ref->recv.labels);
+    pv_frame_set_axis_labels(out, 3, "hydraulic", ref->nh, ref->hyd);
+    char **hn = pv_tool_alloc(&tool, nharm, sizeof *hn);
+    char *hb = pv_tool_alloc(&tool, nharm, 24);
+    for (size_t k = 0; k < nharm; k++) {
+        hn[k] = hb + 24 * k;
+        snprintf(hn[k], 24, "h%zu", k);
+    }
+    pv_frame_set_axis_labels(out, 4, "harmonic", nharm, (const char *const *)hn);
+    free(hn);
+    free(hb);
+    char hyd[128] = "";
+    for (size_t h = 0; h < ref->nh; h++) {
+        strcat(hyd, h ? "," : "");
+        strcat(hyd, ref->hyd[h]);
+    }
+    pv_meta_set(&out->meta, PV_KEY_HYDRAULIC, "%s", hyd);
+    const double *amp, *phase;
+    pv_get_list(a, "amp", &amp);
+    pv_get_list(a, "phase", &phase);
+    pv_meta_put_list(&out->meta, PV_KEY_HARMONIC_OMEGA, om, nharm);
+    pv_meta_put_list(&out->meta, "harmonic.amplitude", amp, nharm);
+    pv_meta_put_list(&out->meta, "harmonic.phase", phase, nharm);
+    pv_meta_set(&out->meta, "harmonic.convention",
+                "force amplitude F_k amp cos(Omega t - phase), phase in degrees");
+    put_train_meta(&out->meta, train);
+    pv_meta_set(&out->meta, PV_KEY_UNITS, "m (displacements), Pa (pf) per 1/m of q");
+    pv_tool_history(&tool, out);
+    pv_case_stamp(&out->meta);
+}
+
+/* Every input's q stream is whole (shards each whole) at its end. */
+static void close_inputs(input *in, size_t nin)
+{
+    pv_err err = {0};
+    for (size_t i = 0; i < nin; i++) {
+        if (pv_qtrack_finish(&in[i].track, 0, &err))
+            pv_tool_die(&tool, &err);
+        pv_qtrack_free(&in[i].track);
+        pv_reader_free(in[i].rd);
+        if (in[i].fp != stdin)
+            fclose(in[i].fp);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    pv_args *a = pv_tool_start(&tool, argc, argv);
+    pv_err err = {0};
+    pv_train train;
+    load_train(a, &train);
+    input in[MAX_INPUTS];
+    memset(in, 0, sizeof in);
+    size_t nin = open_inputs(a, argc, in);
     pv_tool_refuse_terminal_output(&tool);
     pv_writer *wr = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
     if (!wr)
         pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-
     reference ref;
     memset(&ref, 0, sizeof ref);
-    double *om = NULL;
+    double *om = pv_tool_alloc(&tool, nin, sizeof *om);
     long frame_no = 0;
-    while (read_all(in, nin, frame_no)) {
-        int first = frame_no == 0;
-        if (first) {
-            pv_err e2 = {0};
-            if (pv_frame_expect_kind(&in[0].f, PV_KIND_COUPLED, tool.name, &e2))
-                pv_tool_die(&tool, &e2);
-            set_reference(&ref, in, nin, pv_is_set(a, "hydraulic") ? pv_get_string(a, "hydraulic") : NULL, a);
-            om = pv_tool_alloc(&tool, nin, sizeof *om);
-        }
-        long qi0 = -1;
-        double q0 = 0;
-        for (size_t i = 0; i < nin; i++) {
-            check_frame(&ref, &in[i], frame_no, first);
-            long qi;
-            double q;
-            char what[300];
-            snprintf(what, sizeof what, "%s frame %ld", in[i].name, frame_no);
-            if (pv_qtrack_add(&in[i].track, &in[i].f.meta, what, &qi, &err))
+    for (; read_all(in, nin, frame_no); frame_no++) {
+        if (frame_no == 0) {
+            if (pv_frame_expect_kind(&in[0].f, PV_KIND_COUPLED, tool.name, &err))
                 pv_tool_die(&tool, &err);
-            q = need_num(&in[i].f, "q", what);
-            if (i == 0) {
-                if (qi <= ref.last_index)
-                    pv_tool_fail(&tool, PV_ERR_FORMAT,
-                                 "%s: q.index %ld after %ld: frames must come in increasing q.index",
-                                 what, qi, ref.last_index);
-                qi0 = qi;
-                q0 = q;
-            } else if (qi != qi0 || !(q == q0 || pv_same_number(q, q0, 1e-12))) {
-                pv_tool_fail(&tool, PV_ERR_FORMAT,
-                             "%s: q.index %ld (q = %.10g) where %s has q.index %ld (q = %.10g): "
-                             "not the same q grid", what, qi, q, in[0].name, qi0, q0);
-            }
-            om[i] = in[i].omega;
+            set_reference(&ref, in, nin, pv_is_set(a, "hydraulic") ? pv_get_string(a, "hydraulic") : NULL, a);
         }
-        ref.last_index = qi0;
-
-        size_t per = ref.nc * ref.nr, nharm = nin;
+        double q = lockstep_q(&ref, in, nin, frame_no, om);
         pv_frame out;
-        if (pv_frame_init(&out, PV_KIND_LOADED, PV_C128, per * ref.nh * nharm, &err))
-            pv_tool_die(&tool, &err);
-        double complex S = pv_train_sum(&train, q0), *o = out.data;
-        for (size_t k = 0; k < nharm; k++) {
-            const double complex *H = in[k].f.data;
-            size_t nh_in = in[k].f.count / per;
-            for (size_t h = 0; h < ref.nh; h++) {
-                size_t hs = (size_t)in[k].hidx[h];
-                if (hs >= nh_in)
-                    pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: payload too short", in[k].name);
-                for (size_t e = 0; e < per; e++)
-                    o[e + per * (h + ref.nh * k)] = in[k].A * S * H[e + per * hs];
-            }
-        }
-        static const char *const drop[] = {"units", NULL};
-        if (pv_meta_copy_case(&out.meta, &in[0].f.meta, drop, 1))
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-        pv_frame_set_axis_labels(&out, 1, "component", ref.nc, (const char *const *)ref.comp.labels);
-        pv_frame_set_axis_labels(&out, 2, "receiver", ref.nr, (const char *const *)ref.recv.labels);
-        pv_frame_set_axis_labels(&out, 3, "hydraulic", ref.nh, ref.hyd);
-        char **hn = pv_tool_alloc(&tool, nharm, sizeof *hn);
-        char *hb = pv_tool_alloc(&tool, nharm, 16);
-        for (size_t k = 0; k < nharm; k++) {
-            hn[k] = hb + 16 * k;
-            snprintf(hn[k], 16, "h%zu", k);
-        }
-        pv_frame_set_axis_labels(&out, 4, "harmonic", nharm, (const char *const *)hn);
-        free(hn);
-        free(hb);
-        char hyd[128] = "";
-        for (size_t h = 0; h < ref.nh; h++) {
-            strcat(hyd, h ? "," : "");
-            strcat(hyd, ref.hyd[h]);
-        }
-        pv_meta_set(&out.meta, "hydraulic", "%s", hyd);
-        pv_meta_put_list(&out.meta, "harmonic.omega", om, nharm);
-        pv_meta_put_list(&out.meta, "harmonic.amplitude", amp, nharm);
-        pv_meta_put_list(&out.meta, "harmonic.phase", phase, nharm);
-        pv_meta_set(&out.meta, "harmonic.convention",
-                    "force amplitude F_k amp cos(Omega t - phase), phase in degrees");
-        put_train_meta(&out.meta, &train);
-        pv_meta_set(&out.meta, "units", "m (displacements), Pa (pf) per 1/m of q");
-        pv_tool_history(&tool, &out);
-        pv_case_stamp(&out.meta);
+        loaded_frame(&ref, in, nin, &train, q, om, a, &out);
         if (pv_write(wr, &out, &err))
             pv_tool_die(&tool, &err);
         pv_frame_free(&out);
         for (size_t i = 0; i < nin; i++)
             pv_frame_free(&in[i].f);
-        frame_no++;
     }
     if (frame_no == 0)
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no frames (an empty stream)", in[0].name);
-    for (size_t i = 0; i < nin; i++) {
-        if (pv_qtrack_finish(&in[i].track, 0, &err))
-            pv_tool_die(&tool, &err);
-        pv_qtrack_free(&in[i].track);
-    }
+    close_inputs(in, nin);
     if (pv_writer_close(wr, &err))
         pv_tool_die(&tool, &err);
-    for (size_t i = 0; i < nin; i++) {
-        pv_reader_free(in[i].rd);
-        if (in[i].fp != stdin)
-            fclose(in[i].fp);
-    }
     free(om);
     pv_axis_free(&ref.comp);
     pv_axis_free(&ref.recv);
