@@ -7,6 +7,7 @@
 
 #include "casemeta.h"
 #include "chainframe.h"
+#include "chainkeys.h"
 #include "limits.h"
 #include "qstream.h"
 #include "timeseries.h"
@@ -76,110 +77,92 @@ static void fail_at(const char *name, long frame, const char *fmt, const char *d
 
 static size_t parse_components(const char *text, const pv_axis *comp, outcomp *oc);
 
-/* Reads the whole stream into c. The parameters that depend on the stream
- * (components=, harmonic=) are checked on its first frame, before the rest is read. */
-static void collect(FILE *fp, const char *name, const pv_args *a, collected *c, outcomp *oc,
-                    size_t *noc)
+/* What one loaded frame says of its q, speed and harmonics. */
+typedef struct {
+    pv_chain_axes ca;
+    long qi;
+    double q, V, dq;
+    double *om; /* one Omega per harmonic (owned) */
+} frame_info;
+
+static void read_info(const pv_frame *f, const char *name, long k, pv_qtrack *track, frame_info *fi)
 {
     pv_err err = {0};
-    pv_reader *rd = pv_reader_new(fp, name);
-    if (!rd)
-        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-    pv_qtrack track;
-    pv_qtrack_init(&track, name);
-    pv_frame f;
-    long k = 0;
-    size_t got = 0;
-    int rc;
-    while ((rc = pv_read(rd, &f, &err)) == 1) {
-        char what[300];
-        snprintf(what, sizeof what, "%s frame %ld", name, k);
-        if (pv_frame_expect_kind(&f, PV_KIND_LOADED, tool.name, &err))
-            pv_tool_die(&tool, &err);
-        if (f.dtype != PV_C128)
-            fail_at(name, k, "loaded frames are complex128", NULL);
-        pv_chain_axes ca;
-        if (pv_chain_axes_get(&f, in_axes, what, &ca, &err))
-            pv_tool_die(&tool, &err);
-        long qi, qc;
-        double q, V, dq = 0;
-        if (pv_qtrack_add(&track, &f.meta, what, &qi, &err))
-            pv_tool_die(&tool, &err);
-        qc = track.count;
-        if (pv_meta_get_double(&f.meta, "q", &q) || pv_meta_get_double(&f.meta, "load.speed", &V))
-            fail_at(name, k, "lacks 'q' or 'load.speed'", NULL);
-        pv_meta_get_double(&f.meta, "q.dq", &dq);
-        double *om;
-        size_t nom;
-        if (pv_meta_get_list(&f.meta, "harmonic.omega", &om, &nom, &err))
-            pv_tool_die(&tool, &err);
-        if (nom != ca.ax[3].n)
-            fail_at(name, k, "harmonic.omega does not list one Omega per harmonic", NULL);
-        if (k == 0) {
-            c->nq = (size_t)qc;
-            c->nc = ca.ax[0].n;
-            c->nr = ca.ax[1].n;
-            c->nh = ca.ax[2].n;
-            c->nk = ca.ax[3].n;
-            c->per = c->nc * c->nr * c->nh * c->nk;
-            c->V = V;
-            c->dq = dq;
-            c->omega = om;
-            om = NULL;
-            if ((double)c->per * (double)c->nq * 16 > 8e9)
-                pv_tool_fail(&tool, PV_ERR_RUNTIME, "%s: %zu q x %zu values do not fit in memory", name,
-                             c->nq, c->per);
-            c->comp = ca.ax[0];
-            *noc = parse_components(pv_get_string(a, "components"), &c->comp, oc);
-            int hsel = (int)pv_get_int(a, "harmonic");
-            if (hsel >= (int)c->nk)
-                pv_tool_fail(&tool, PV_ERR_USAGE, "harmonic=%d: the stream has %zu harmonics (0 .. %zu)",
-                             hsel, c->nk, c->nk - 1);
-            c->q = pv_tool_alloc(&tool, c->nq, sizeof *c->q);
-            c->L = pv_tool_alloc(&tool, c->nq * c->per, sizeof *c->L);
-            c->recv = ca.ax[1];
-            c->hyd = ca.ax[2];
-            memset(ca.ax, 0, 3 * sizeof ca.ax[0]);
-            pv_chain_axes_free(&ca);
-            c->first = f;
-            memset(&f, 0, sizeof f);
-            f.data = NULL;
-            /* keep the first frame's metadata; its payload goes into L below */
-            memcpy(c->L + (size_t)qi * c->per, c->first.data, c->per * sizeof *c->L);
-        } else {
-            if ((size_t)qc != c->nq)
-                fail_at(name, k, "q.count changed within the stream", NULL);
-            if (!pv_axis_same_labels(&ca.ax[0], &c->comp) || !pv_axis_same_labels(&ca.ax[1], &c->recv) ||
-                !pv_axis_same_labels(&ca.ax[2], &c->hyd) || ca.ax[3].n != c->nk)
-                fail_at(name, k, "axes differ from frame 0's", NULL);
-            if (!pv_same_number(V, c->V, 1e-12))
-                fail_at(name, k, "load.speed changed within the stream", NULL);
-            for (size_t h = 0; h < c->nk; h++)
-                if (!(om[h] == c->omega[h] || pv_same_number(om[h], c->omega[h], 1e-12)))
-                    fail_at(name, k, "harmonic.omega changed within the stream", NULL);
-            if (!(dq == c->dq || pv_same_number(dq, c->dq, 1e-12)))
-                fail_at(name, k, "q.dq changed within the stream", NULL);
-            pv_chain_axes_free(&ca);
-        }
-        free(om);
-        c->q[qi] = q;
-        if (k > 0) {
-            memcpy(c->L + (size_t)qi * c->per, f.data, c->per * sizeof *c->L);
-            pv_frame_free(&f);
-        }
-        got++;
-        k++;
-    }
-    if (rc < 0)
+    char what[300];
+    snprintf(what, sizeof what, "%s frame %ld", name, k);
+    if (pv_frame_expect_kind(f, PV_KIND_LOADED, tool.name, &err))
         pv_tool_die(&tool, &err);
-    pv_reader_free(rd);
-    if (k == 0)
-        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no frames (an empty stream)", name);
-    if (pv_qtrack_finish(&track, 1, &err))
+    if (f->dtype != PV_C128)
+        fail_at(name, k, "loaded frames are complex128", NULL);
+    if (pv_chain_axes_get(f, in_axes, what, &fi->ca, &err))
         pv_tool_die(&tool, &err);
-    pv_qtrack_free(&track);
-    (void)got;
-    /* a uniform grid: q_n = q_0 + n dq */
+    if (pv_qtrack_add(track, &f->meta, what, &fi->qi, &err))
+        pv_tool_die(&tool, &err);
+    pv_qframe qf;
+    pv_meta_get_qframe(&f->meta, &qf, &err); /* pv_qtrack_add has checked it */
+    fi->q = qf.q;
+    fi->dq = qf.dq;
+    if (pv_meta_get_double(&f->meta, PV_KEY_LOAD_SPEED, &fi->V))
+        fail_at(name, k, "lacks 'load.speed'", NULL);
+    size_t nom;
+    if (pv_meta_get_list(&f->meta, PV_KEY_HARMONIC_OMEGA, &fi->om, &nom, &err))
+        pv_tool_die(&tool, &err);
+    if (nom != fi->ca.ax[3].n)
+        fail_at(name, k, "harmonic.omega does not list one Omega per harmonic", NULL);
+}
+
+/* Frame 0 fixes the sizes and the axes; the parameters that depend on the
+ * stream (components=, harmonic=) are checked here, before the rest is read. */
+static void take_first(collected *c, pv_frame *f, frame_info *fi, long qcount, const char *name,
+                       const pv_args *a, outcomp *oc, size_t *noc)
+{
+    c->nq = (size_t)qcount;
+    c->nc = fi->ca.ax[0].n;
+    c->nr = fi->ca.ax[1].n;
+    c->nh = fi->ca.ax[2].n;
+    c->nk = fi->ca.ax[3].n;
+    c->per = c->nc * c->nr * c->nh * c->nk;
+    c->V = fi->V;
+    c->dq = fi->dq;
+    c->omega = fi->om;
+    fi->om = NULL;
+    if ((double)c->per * (double)c->nq * 16 > 8e9)
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "%s: %zu q x %zu values do not fit in memory", name, c->nq,
+                     c->per);
+    c->comp = fi->ca.ax[0];
+    *noc = parse_components(pv_get_string(a, "components"), &c->comp, oc);
+    int hsel = (int)pv_get_int(a, "harmonic");
+    if (hsel >= (int)c->nk)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "harmonic=%d: the stream has %zu harmonics (0 .. %zu)", hsel,
+                     c->nk, c->nk - 1);
+    c->q = pv_tool_alloc(&tool, c->nq, sizeof *c->q);
+    c->L = pv_tool_alloc(&tool, c->nq * c->per, sizeof *c->L);
+    c->recv = fi->ca.ax[1];
+    c->hyd = fi->ca.ax[2];
+    memset(fi->ca.ax, 0, 3 * sizeof fi->ca.ax[0]);
+    c->first = *f; /* its metadata is the output's source */
+    memset(f, 0, sizeof *f);
+}
+
+/* A later frame must repeat frame 0's axes, speed, harmonics and spacing. */
+static void check_same(const collected *c, const frame_info *fi, const char *name, long k)
+{
+    const pv_axis *ax = fi->ca.ax;
+    if (!pv_axis_same_labels(&ax[0], &c->comp) || !pv_axis_same_labels(&ax[1], &c->recv) ||
+        !pv_axis_same_labels(&ax[2], &c->hyd) || ax[3].n != c->nk)
+        fail_at(name, k, "axes differ from frame 0's", NULL);
+    if (!pv_same_number(fi->V, c->V, 1e-12))
+        fail_at(name, k, "load.speed changed within the stream", NULL);
+    for (size_t h = 0; h < c->nk; h++)
+        if (!(fi->om[h] == c->omega[h] || pv_same_number(fi->om[h], c->omega[h], 1e-12)))
+            fail_at(name, k, "harmonic.omega changed within the stream", NULL);
+    if (!(fi->dq == c->dq || pv_same_number(fi->dq, c->dq, 1e-12)))
+        fail_at(name, k, "q.dq changed within the stream", NULL);
+}
+
+/* The q values must form pvkernel's uniform grid q_n = q_0 + n dq. */
+static void check_grid(collected *c, const char *name)
+{
     double dq = c->nq > 1 ? (c->q[c->nq - 1] - c->q[0]) / (double)(c->nq - 1) : c->dq;
     if (!(dq > 0))
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: the q grid does not increase (dq = %g)", name, dq);
@@ -194,6 +177,44 @@ static void collect(FILE *fp, const char *name, const pv_args *a, collected *c, 
     c->dq = dq;
     if (!(c->V > 0))
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: load.speed = %g m/s", name, c->V);
+}
+
+/* Reads the whole stream into c: every q of the grid, each once. */
+static void collect(FILE *fp, const char *name, const pv_args *a, collected *c, outcomp *oc,
+                    size_t *noc)
+{
+    pv_err err = {0};
+    pv_reader *rd = pv_reader_new(fp, name);
+    if (!rd)
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    pv_qtrack track;
+    pv_qtrack_init(&track, name);
+    pv_frame f;
+    long k = 0;
+    int rc;
+    for (; (rc = pv_read(rd, &f, &err)) == 1; k++) {
+        frame_info fi;
+        read_info(&f, name, k, &track, &fi);
+        if (k == 0)
+            take_first(c, &f, &fi, track.count, name, a, oc, noc);
+        else
+            check_same(c, &fi, name, k);
+        pv_chain_axes_free(&fi.ca);
+        free(fi.om);
+        c->q[fi.qi] = fi.q;
+        memcpy(c->L + (size_t)fi.qi * c->per, k == 0 ? c->first.data : f.data, c->per * sizeof *c->L);
+        if (k > 0)
+            pv_frame_free(&f);
+    }
+    if (rc < 0)
+        pv_tool_die(&tool, &err);
+    pv_reader_free(rd);
+    if (k == 0)
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no frames (an empty stream)", name);
+    if (pv_qtrack_finish(&track, 1, &err))
+        pv_tool_die(&tool, &err);
+    pv_qtrack_free(&track);
+    check_grid(c, name);
 }
 
 static size_t parse_components(const char *text, const pv_axis *comp, outcomp *oc)

@@ -84,7 +84,8 @@ bad() {
         fail "$name" "status $rc, stdout $(wc -c < "$T/out") bytes, stderr: $(head -c 300 "$T/err")"
     fi
 }
-"$syn" gen nq=32 skip=5 | pvload train=single > skip.pv
+# pvload passes the 31 frames on and then refuses the stream as incomplete (exit 3)
+"$syn" gen nq=32 skip=5 | pvload train=single > skip.pv 2>/dev/null
 "$syn" gen nq=32 | pvload train=single > l32.pv
 { pvcat frames=0-5 l32.pv; pvcat frames=5- l32.pv; } > dup.pv
 "$syn" gen nq=32 bend=7 | pvload train=single > bend.pv 2>/dev/null
