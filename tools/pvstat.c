@@ -6,6 +6,7 @@
 
 #include "casemeta.h"
 #include "chainframe.h"
+#include "chainkeys.h"
 #include "qstream.h"
 #include "tool.h"
 #include "vibmeasure.h"
@@ -294,9 +295,22 @@ static void table_bands(const hist *h, const size_t *ci, size_t nci, const opts 
         for (size_t r = 0; r < h->nr; r++)
             for (size_t i = 0; i < nci; i++) {
                 need_velocity(h, h->ca.ax[1].labels[ci[i]], "measure=bands");
-                pv_band_levels(w, series(h, ci[i], r, k), h->N, h->dt, o->bandleq ? tavg : 0, o->tau,
-                               v + PV_NBANDS * (i + nci * (r + h->nr * k)), buf);
+                double *L = v + PV_NBANDS * (i + nci * (r + h->nr * k));
+                pv_band_levels(w, series(h, ci[i], r, k), h->N, h->dt, o->bandleq ? tavg : 0, o->tau, L, buf);
+                /* NaN marks a band above the Nyquist frequency and -inf one without
+                 * energy (docs/TOOLS-chain.md); a NaN below Nyquist is a failure */
+                for (int bb = 0; bb < PV_NBANDS; bb++)
+                    if (isnan(L[bb]) && pv_band_hi(bb) <= 0.5 / h->dt)
+                        pv_tool_fail(&tool, PV_ERR_RUNTIME, "%s: the %s Hz band level of %s at %s is NaN",
+                                     h->where, pv_band_nominal(bb), h->ca.ax[1].labels[ci[i]],
+                                     h->ca.ax[2].labels[r]);
             }
+    for (size_t e = 0; e < out->count; e++)
+        if (!isfinite(v[e])) {
+            pv_meta_set(&out->meta, PV_META_NONFINITE,
+                        "NaN: band above the Nyquist frequency; -inf: no energy in the band");
+            break;
+        }
     for (int b = 0; b < PV_NBANDS; b++)
         fc[b] = pv_band_centre(b);
     pv_frame_set_axis_coords(out, 1, "f", PV_NBANDS, fc, "Hz");
@@ -426,222 +440,270 @@ typedef struct {
     double *val; /* nh */
 } sweep_row;
 
+/* The rows of measure=sweep, one per run, and what every run must share. */
+typedef struct {
+    sweep_row *rows;
+    double *speeds, *f0s;
+    size_t n, nh;
+    char **hyd;
+    char *comp, *recv;
+} sweep;
+
+/* receiver= by name or index; the first receiver by default. */
+static size_t sweep_receiver(const hist *h, const char *ra)
+{
+    if (!ra || !*ra)
+        return 0;
+    int j = pv_axis_find_label(&h->ca.ax[2], ra);
+    char *end;
+    long ix = strtol(ra, &end, 10);
+    if (j >= 0)
+        return (size_t)j;
+    if (*end == '\0' && ix >= 0 && (size_t)ix < h->nr)
+        return (size_t)ix;
+    pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receiver '%s'", h->where, ra);
+}
+
+/* The first run fixes the component, receiver and hydraulic cases; later runs repeat them. */
+static void sweep_check_run(sweep *sw, const hist *h, const char *cname, size_t r)
+{
+    if (sw->n == 0) {
+        sw->comp = pv_tool_strdup(&tool, cname);
+        sw->recv = pv_tool_strdup(&tool, h->ca.ax[2].labels[r]);
+        sw->nh = h->nh;
+        sw->hyd = pv_tool_alloc(&tool, h->nh, sizeof *sw->hyd);
+        for (size_t i = 0; i < h->nh; i++)
+            sw->hyd[i] = pv_tool_strdup(&tool, h->ca.ax[3].labels[i]);
+        return;
+    }
+    if (h->nh != sw->nh)
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: %zu hydraulic cases, the first run has %zu", h->where,
+                     h->nh, sw->nh);
+    for (size_t i = 0; i < h->nh; i++)
+        if (strcmp(sw->hyd[i], h->ca.ax[3].labels[i]) != 0)
+            pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: hydraulic case '%s' where the first run has '%s'",
+                         h->where, h->ca.ax[3].labels[i], sw->hyd[i]);
+    if (strcmp(sw->recv, h->ca.ax[2].labels[r]) != 0)
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: receiver '%s' where the first run has '%s'", h->where,
+                     h->ca.ax[2].labels[r], sw->recv);
+}
+
+/* One row: this run's value per hydraulic case at one receiver. */
+static void sweep_add(sweep *sw, const hist *h, size_t c, const char *ra, const opts *o, pv_rfft *w,
+                      double *buf)
+{
+    size_t r = sweep_receiver(h, ra);
+    const char *cname = h->ca.ax[1].labels[c];
+    sweep_check_run(sw, h, cname, r);
+    double V, om;
+    if (pv_meta_get_double(&h->f.meta, PV_KEY_LOAD_SPEED, &V) ||
+        pv_meta_get_double(&h->f.meta, PV_KEY_LOAD_OMEGA, &om))
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s lacks load.speed or load.omega", h->where);
+    sw->rows = pv_tool_realloc(&tool, sw->rows, sw->n + 1, sizeof *sw->rows);
+    sw->speeds = pv_tool_realloc(&tool, sw->speeds, sw->n + 1, sizeof *sw->speeds);
+    sw->f0s = pv_tool_realloc(&tool, sw->f0s, sw->n + 1, sizeof *sw->f0s);
+    sweep_row *row = &sw->rows[sw->n];
+    row->val = pv_tool_alloc(&tool, h->nh, sizeof *row->val);
+    sw->speeds[sw->n] = V;
+    sw->f0s[sw->n] = om / (2 * M_PI);
+    for (size_t kk = 0; kk < h->nh; kk++) {
+        row->val[kk] = scalar_value(h, series(h, c, r, kk), o, w, buf, cname);
+        if (!isfinite(row->val[kk]))
+            pv_tool_fail(&tool, PV_ERR_RUNTIME, "%s: %s of %s at %s is not finite", h->where,
+                         value_name(o->vmode), cname, sw->recv);
+    }
+    sw->n++;
+}
+
+/* Which quantity the runs vary (sweep=auto: the one that varies); rows sorted by it. */
+static int sweep_axis(sweep *sw, int by)
+{
+    int vary_V = 0, vary_f = 0;
+    for (size_t i = 1; i < sw->n; i++) {
+        vary_V |= !pv_same_number(sw->speeds[i], sw->speeds[0], 1e-9);
+        vary_f |= !(sw->f0s[i] == sw->f0s[0] || pv_same_number(sw->f0s[i], sw->f0s[0], 1e-9));
+    }
+    if (by == 0)
+        by = vary_V ? 1 : vary_f ? 2 : 0;
+    if (by == 0)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "measure=sweep: the %zu runs share one speed and one f0", sw->n);
+    if (by == 1 && vary_f)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "measure=sweep: the runs differ in f0 as well as in speed");
+    if (by == 2 && vary_V)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "measure=sweep: the runs differ in speed as well as in f0");
+    const double *xs = by == 1 ? sw->speeds : sw->f0s;
+    for (size_t i = 0; i < sw->n; i++)
+        sw->rows[i].x = xs[i];
+    for (size_t i = 1; i < sw->n; i++) /* insertion sort by x */
+        for (size_t j = i; j > 0 && sw->rows[j].x < sw->rows[j - 1].x; j--) {
+            sweep_row t = sw->rows[j];
+            sw->rows[j] = sw->rows[j - 1];
+            sw->rows[j - 1] = t;
+        }
+    for (size_t i = 1; i < sw->n; i++)
+        if (pv_same_number(sw->rows[i].x, sw->rows[i - 1].x, 1e-9) || sw->rows[i].x == sw->rows[i - 1].x)
+            pv_tool_fail(&tool, PV_ERR_USAGE, "measure=sweep: two runs at %s = %g", by == 1 ? "speed" : "f0",
+                         sw->rows[i].x);
+    return by;
+}
+
+/* The sweep's one frame: axes speed (or f0) x hydraulic. */
+static void sweep_frame(sweep *sw, int by, const opts *o, pv_frame *out)
+{
+    by = sweep_axis(sw, by);
+    frame_new(out, sw->n * sw->nh);
+    double *v = out->data, *xc = pv_tool_alloc(&tool, sw->n, sizeof *xc);
+    for (size_t i = 0; i < sw->n; i++) {
+        xc[i] = sw->rows[i].x;
+        for (size_t kk = 0; kk < sw->nh; kk++)
+            v[i + sw->n * kk] = sw->rows[i].val[kk];
+    }
+    pv_frame_set_axis_coords(out, 1, by == 1 ? "speed" : "f0", sw->n, xc, by == 1 ? "m/s" : "Hz");
+    pv_frame_set_axis_labels(out, 2, "hydraulic", sw->nh, (const char *const *)sw->hyd);
+    pv_meta_set(&out->meta, "stat.measure", "sweep");
+    pv_meta_set(&out->meta, "stat.value", "%s of %s at %s", value_name(o->vmode), sw->comp, sw->recv);
+    pv_meta_set(&out->meta, "stat.units", "%s", value_unit(o->vmode, sw->comp));
+    pv_meta_set(&out->meta, "stat.runs", "%zu", sw->n);
+    pv_tool_history(&tool, out);
+    free(xc);
+}
+
+static void sweep_free(sweep *sw)
+{
+    for (size_t i = 0; i < sw->n; i++)
+        free(sw->rows[i].val);
+    for (size_t i = 0; i < sw->nh; i++)
+        free(sw->hyd[i]);
+    free(sw->rows);
+    free(sw->speeds);
+    free(sw->f0s);
+    free(sw->hyd);
+    free(sw->comp);
+    free(sw->recv);
+}
+
+/* ---- the run ---- */
+
+typedef struct {
+    int measure;
+    opts o;
+    const char *comp_arg, *receiver;
+    pv_frame *outs; /* one table per input frame (sweep: one in all) */
+    size_t nout, cap;
+    sweep sw;
+} run;
+
+/* One history frame: its table, or its row of the sweep. */
+static void process(run *R, hist *h)
+{
+    static const char *const mname[] = {"summary", "peak", "depth", "sweep", "rms", "kbf", "bands"};
+    pv_err err = {0};
+    load_hist(h);
+    size_t *ci = pv_tool_alloc(&tool, h->nc, sizeof *ci);
+    size_t nci = pick_components(h, R->comp_arg, R->measure, ci);
+    pv_rfft *w = pv_rfft_new(h->N, &err);
+    if (!w)
+        pv_tool_die(&tool, &err);
+    double *buf = pv_tool_alloc(&tool, h->N, sizeof *buf);
+    if (R->measure == M_SWEEP) {
+        sweep_add(&R->sw, h, ci[0], R->receiver, &R->o, w, buf);
+    } else {
+        if (R->nout == R->cap) {
+            R->cap = R->cap ? 2 * R->cap : 8;
+            R->outs = pv_tool_realloc(&tool, R->outs, R->cap, sizeof *R->outs);
+        }
+        pv_frame *out = &R->outs[R->nout++];
+        if (R->measure == M_SUMMARY || R->measure == M_PEAK)
+            table_quantities(h, ci, nci, R->measure == M_PEAK, &R->o, w, buf, out);
+        else if (R->measure == M_RMS || R->measure == M_KBF)
+            table_series(h, ci, nci, R->measure == M_KBF, &R->o, w, out);
+        else if (R->measure == M_BANDS)
+            table_bands(h, ci, nci, &R->o, w, buf, out);
+        else
+            table_depth(h, ci[0], &R->o, w, buf, out);
+        base_meta(out, h, mname[R->measure]);
+    }
+    pv_rfft_free(w);
+    free(buf);
+    free(ci);
+}
+
+/* Every frame of one input file (or stdin). */
+static void read_input(run *R, const char *path)
+{
+    pv_err err = {0};
+    const char *name;
+    FILE *fp = pv_tool_open_path(&tool, path, &name);
+    pv_reader *rd = pv_reader_new(fp, name);
+    if (!rd)
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    hist h;
+    memset(&h, 0, sizeof h);
+    int rc;
+    long k = 0;
+    while ((rc = pv_read(rd, &h.f, &err)) == 1) {
+        snprintf(h.where, sizeof h.where, "%s frame %ld", name, k++);
+        process(R, &h);
+        pv_frame_free(&h.f);
+        pv_chain_axes_free(&h.ca);
+        free(h.y);
+        free(h.z);
+        h.y = h.z = NULL;
+    }
+    if (rc < 0)
+        pv_tool_die(&tool, &err);
+    if (k == 0)
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no frames (an empty stream)", name);
+    pv_reader_free(rd);
+    if (fp != stdin)
+        fclose(fp);
+}
+
+/* Everything is computed before anything is written. */
+static void write_outputs(const run *R, int text, int level)
+{
+    pv_err err = {0};
+    if (text) {
+        for (size_t i = 0; i < R->nout; i++)
+            print_text(&R->outs[i], i == 0);
+        return;
+    }
+    pv_writer *wr = pv_writer_new(stdout, "<stdout>", level);
+    if (!wr)
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    for (size_t i = 0; i < R->nout; i++)
+        if (pv_write(wr, &R->outs[i], &err))
+            pv_tool_die(&tool, &err);
+    if (pv_writer_close(wr, &err))
+        pv_tool_die(&tool, &err);
+}
+
 int main(int argc, char **argv)
 {
     pv_args *a = pv_tool_start(&tool, argc, argv);
-    pv_err err = {0};
-    int measure = pv_get_choice(a, "measure");
-    opts o = {pv_get_choice(a, "value"), pv_get_choice(a, "kbfilter") == 0, pv_get_choice(a, "band") == 1,
-              pv_get_double(a, "tau"), pv_get_double(a, "tavg")};
-    const char *comp_arg = pv_get_string(a, "component");
+    run R;
+    memset(&R, 0, sizeof R);
+    R.measure = pv_get_choice(a, "measure");
+    R.o = (opts){pv_get_choice(a, "value"), pv_get_choice(a, "kbfilter") == 0, pv_get_choice(a, "band") == 1,
+                 pv_get_double(a, "tau"), pv_get_double(a, "tavg")};
+    R.comp_arg = pv_get_string(a, "component");
+    R.receiver = pv_get_string(a, "receiver");
     int text = pv_get_choice(a, "format") == 1;
     if (!text)
         pv_tool_refuse_terminal_output(&tool);
-
-    size_t nfiles = pv_args_nfiles(a) ? pv_args_nfiles(a) : 1;
-    pv_frame *outs = NULL;
-    size_t nout = 0, cap = 0;
-    sweep_row *rows = NULL;
-    size_t nrows = 0, sweep_nh = 0;
-    char **sweep_hyd = NULL;
-    char *sweep_comp = NULL, *sweep_recv = NULL;
-    hist first_h;
-    int have_first = 0;
-    double *speeds = NULL, *f0s = NULL;
-    for (size_t fi = 0; fi < nfiles; fi++) {
-        const char *name;
-        FILE *fp = pv_tool_open_path(&tool, pv_args_nfiles(a) ? pv_args_file(a, fi) : NULL, &name);
-        pv_reader *rd = pv_reader_new(fp, name);
-        if (!rd)
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-        hist h;
-        memset(&h, 0, sizeof h);
-        int rc;
-        long k = 0;
-        while ((rc = pv_read(rd, &h.f, &err)) == 1) {
-            snprintf(h.where, sizeof h.where, "%s frame %ld", name, k++);
-            load_hist(&h);
-            size_t *ci = pv_tool_alloc(&tool, h.nc, sizeof *ci);
-            size_t nci = pick_components(&h, comp_arg, measure, ci);
-            pv_rfft *w = pv_rfft_new(h.N, &err);
-            if (!w)
-                pv_tool_die(&tool, &err);
-            double *buf = pv_tool_alloc(&tool, h.N, sizeof *buf);
-            if (measure == M_SWEEP) {
-                /* one row: this run's value per hydraulic case at one receiver */
-                const char *ra = pv_get_string(a, "receiver");
-                size_t r = 0;
-                if (ra && *ra) {
-                    int j = pv_axis_find_label(&h.ca.ax[2], ra);
-                    char *end;
-                    long ix = strtol(ra, &end, 10);
-                    if (j >= 0)
-                        r = (size_t)j;
-                    else if (*end == '\0' && ix >= 0 && (size_t)ix < h.nr)
-                        r = (size_t)ix;
-                    else
-                        pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receiver '%s'", h.where, ra);
-                }
-                const char *cname = h.ca.ax[1].labels[ci[0]];
-                if (!have_first) {
-                    sweep_comp = pv_tool_strdup(&tool, cname);
-                    sweep_recv = pv_tool_strdup(&tool, h.ca.ax[2].labels[r]);
-                    sweep_nh = h.nh;
-                    sweep_hyd = pv_tool_alloc(&tool, h.nh, sizeof *sweep_hyd);
-                    for (size_t i = 0; i < h.nh; i++)
-                        sweep_hyd[i] = pv_tool_strdup(&tool, h.ca.ax[3].labels[i]);
-                } else {
-                    if (h.nh != sweep_nh)
-                        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: %zu hydraulic cases, the first run has %zu",
-                                     h.where, h.nh, sweep_nh);
-                    for (size_t i = 0; i < h.nh; i++)
-                        if (strcmp(sweep_hyd[i], h.ca.ax[3].labels[i]) != 0)
-                            pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: hydraulic case '%s' where the first run has '%s'",
-                                         h.where, h.ca.ax[3].labels[i], sweep_hyd[i]);
-                    if (strcmp(sweep_recv, h.ca.ax[2].labels[r]) != 0)
-                        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: receiver '%s' where the first run has '%s'",
-                                     h.where, h.ca.ax[2].labels[r], sweep_recv);
-                }
-                double V, om;
-                if (pv_meta_get_double(&h.f.meta, "load.speed", &V) ||
-                    pv_meta_get_double(&h.f.meta, "load.omega", &om))
-                    pv_tool_fail(&tool, PV_ERR_FORMAT, "%s lacks load.speed or load.omega", h.where);
-                rows = pv_tool_realloc(&tool, rows, nrows + 1, sizeof *rows);
-                speeds = pv_tool_realloc(&tool, speeds, nrows + 1, sizeof *speeds);
-                f0s = pv_tool_realloc(&tool, f0s, nrows + 1, sizeof *f0s);
-                sweep_row *row = &rows[nrows];
-                row->val = pv_tool_alloc(&tool, h.nh, sizeof *row->val);
-                speeds[nrows] = V;
-                f0s[nrows] = om / (2 * M_PI);
-                for (size_t kk = 0; kk < h.nh; kk++) {
-                    row->val[kk] = scalar_value(&h, series(&h, ci[0], r, kk), &o, w, buf, cname);
-                    if (!isfinite(row->val[kk]))
-                        pv_tool_fail(&tool, PV_ERR_RUNTIME, "%s: %s of %s at %s is not finite", h.where,
-                                     value_name(o.vmode), cname, sweep_recv);
-                }
-                nrows++;
-            } else {
-                if (nout == cap) {
-                    cap = cap ? 2 * cap : 8;
-                    outs = pv_tool_realloc(&tool, outs, cap, sizeof *outs);
-                }
-                pv_frame *out = &outs[nout++];
-                static const char *const mname[] = {"summary", "peak", "depth", "sweep", "rms", "kbf", "bands"};
-                if (measure == M_SUMMARY || measure == M_PEAK)
-                    table_quantities(&h, ci, nci, measure == M_PEAK, &o, w, buf, out);
-                else if (measure == M_RMS || measure == M_KBF)
-                    table_series(&h, ci, nci, measure == M_KBF, &o, w, out);
-                else if (measure == M_BANDS)
-                    table_bands(&h, ci, nci, &o, w, buf, out);
-                else
-                    table_depth(&h, ci[0], &o, w, buf, out);
-                base_meta(out, &h, mname[measure]);
-            }
-            if (!have_first) {
-                first_h = h;
-                memset(&h.f, 0, sizeof h.f);
-                h.ca.n = 0;
-                h.y = h.z = NULL;
-                have_first = 1;
-            } else {
-                pv_frame_free(&h.f);
-                pv_chain_axes_free(&h.ca);
-                free(h.y);
-                free(h.z);
-            }
-            pv_rfft_free(w);
-            free(buf);
-            free(ci);
-        }
-        if (rc < 0)
-            pv_tool_die(&tool, &err);
-        if (k == 0)
-            pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no frames (an empty stream)", name);
-        pv_reader_free(rd);
-        if (fp != stdin)
-            fclose(fp);
+    size_t nfiles = pv_args_nfiles(a);
+    for (size_t fi = 0; fi < (nfiles ? nfiles : 1); fi++)
+        read_input(&R, nfiles ? pv_args_file(a, fi) : NULL);
+    if (R.measure == M_SWEEP) {
+        R.outs = pv_tool_alloc(&tool, 1, sizeof *R.outs);
+        R.nout = 1;
+        sweep_frame(&R.sw, pv_get_choice(a, "sweep"), &R.o, &R.outs[0]);
     }
-
-    if (measure == M_SWEEP) {
-        int by = pv_get_choice(a, "sweep"); /* 0 auto, 1 speed, 2 f0 */
-        int vary_V = 0, vary_f = 0;
-        for (size_t i = 1; i < nrows; i++) {
-            vary_V |= !pv_same_number(speeds[i], speeds[0], 1e-9);
-            vary_f |= !(f0s[i] == f0s[0] || pv_same_number(f0s[i], f0s[0], 1e-9));
-        }
-        if (by == 0)
-            by = vary_V ? 1 : vary_f ? 2 : 0;
-        if (by == 0)
-            pv_tool_fail(&tool, PV_ERR_USAGE, "measure=sweep: the %zu runs share one speed and one f0", nrows);
-        if (by == 1 && vary_f)
-            pv_tool_fail(&tool, PV_ERR_USAGE, "measure=sweep: the runs differ in f0 as well as in speed");
-        if (by == 2 && vary_V)
-            pv_tool_fail(&tool, PV_ERR_USAGE, "measure=sweep: the runs differ in speed as well as in f0");
-        const double *xs = by == 1 ? speeds : f0s;
-        for (size_t i = 0; i < nrows; i++)
-            rows[i].x = xs[i];
-        for (size_t i = 1; i < nrows; i++) /* sort rows by x */
-            for (size_t j = i; j > 0 && rows[j].x < rows[j - 1].x; j--) {
-                sweep_row t = rows[j];
-                rows[j] = rows[j - 1];
-                rows[j - 1] = t;
-            }
-        for (size_t i = 1; i < nrows; i++)
-            if (pv_same_number(rows[i].x, rows[i - 1].x, 1e-9) || rows[i].x == rows[i - 1].x)
-                pv_tool_fail(&tool, PV_ERR_USAGE, "measure=sweep: two runs at %s = %g", by == 1 ? "speed" : "f0",
-                             rows[i].x);
-        outs = pv_tool_alloc(&tool, 1, sizeof *outs);
-        nout = 1;
-        frame_new(&outs[0], nrows * sweep_nh);
-        double *v = outs[0].data, *xc = pv_tool_alloc(&tool, nrows, sizeof *xc);
-        for (size_t i = 0; i < nrows; i++) {
-            xc[i] = rows[i].x;
-            for (size_t kk = 0; kk < sweep_nh; kk++)
-                v[i + nrows * kk] = rows[i].val[kk];
-        }
-        pv_frame_set_axis_coords(&outs[0], 1, by == 1 ? "speed" : "f0", nrows, xc, by == 1 ? "m/s" : "Hz");
-        pv_frame_set_axis_labels(&outs[0], 2, "hydraulic", sweep_nh, (const char *const *)sweep_hyd);
-        pv_meta_set(&outs[0].meta, "stat.measure", "sweep");
-        pv_meta_set(&outs[0].meta, "stat.value", "%s of %s at %s", value_name(o.vmode), sweep_comp, sweep_recv);
-        pv_meta_set(&outs[0].meta, "stat.units", "%s", value_unit(o.vmode, sweep_comp));
-        pv_meta_set(&outs[0].meta, "stat.runs", "%zu", nrows);
-        pv_tool_history(&tool, &outs[0]);
-        free(xc);
-    }
-
-    /* everything is computed: now write */
-    if (text) {
-        for (size_t i = 0; i < nout; i++)
-            print_text(&outs[i], i == 0);
-    } else {
-        pv_writer *wr = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
-        if (!wr)
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-        for (size_t i = 0; i < nout; i++)
-            if (pv_write(wr, &outs[i], &err))
-                pv_tool_die(&tool, &err);
-        if (pv_writer_close(wr, &err))
-            pv_tool_die(&tool, &err);
-    }
-    for (size_t i = 0; i < nout; i++)
-        pv_frame_free(&outs[i]);
-    free(outs);
-    for (size_t i = 0; i < nrows; i++)
-        free(rows[i].val);
-    free(rows);
-    free(speeds);
-    free(f0s);
-    for (size_t i = 0; i < sweep_nh; i++)
-        free(sweep_hyd[i]);
-    free(sweep_hyd);
-    free(sweep_comp);
-    free(sweep_recv);
-    if (have_first) {
-        pv_frame_free(&first_h.f);
-        pv_chain_axes_free(&first_h.ca);
-        free(first_h.y);
-        free(first_h.z);
-    }
+    write_outputs(&R, text, (int)pv_get_int(a, "compress"));
+    for (size_t i = 0; i < R.nout; i++)
+        pv_frame_free(&R.outs[i]);
+    free(R.outs);
+    sweep_free(&R.sw);
     pv_args_free(a);
     pv_tool_finish(&tool);
 }

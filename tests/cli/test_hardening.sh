@@ -156,3 +156,11 @@ awk '$1 == "uz.tz" { n++; ok = ($5 > 1.08333e-07 && $5 < 1.08334e-07 && $6 == 0)
 for f in k.pv c.pv l.pv h.pv ok.pv close.pv; do
     pvinfo "$f" > i.txt 2>&1 && ! grep -q "nan=[1-9]\|inf=[1-9]" i.txt && pass "clean-$f" || fail "clean-$f" "$(tail -2 i.txt)"
 done
+
+# Non-finite values only where they mean something, and then declared:
+# band levels above the Nyquist frequency (NaN) and without energy (-inf).
+pvkernel speed=70km/h modes=2 nq=16 accuracy=1 z=1 | pvcouple | pvload | pvifft components=vz warn=n > short.pv
+run pvstat measure=bands short.pv
+expect bands-short-record 0
+pvinfo "$T/out" > bands.txt
+check bands-nan-declared has bands.txt "payload.nonfinite=NaN: band above the Nyquist frequency"
