@@ -3,6 +3,7 @@
 # sanitizer build never mixes with the release build.
 
 CC      ?= cc
+reverse = $(if $(1),$(call reverse,$(wordlist 2,$(words $(1)),$(1))) $(firstword $(1)))
 PREFIX  ?= /usr/local
 VARIANT ?= rel
 B       := build/$(VARIANT)
@@ -21,9 +22,20 @@ endif
 # no command-line setting replaces; the variant's own flags come last.
 OPT      ?= -O2
 CFLAGS   ?= $(OPT) -g
-PV_CPPFLAGS := -D_XOPEN_SOURCE=700 -Ilib $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+# The library's layers, lowest first (docs/ARCHITECTURE.md): each folder of
+# lib/ is one archive, and a folder includes only from the layers that
+# tests/layers.sh allows it (make check fails on a wrong-way include).
+LAYERS      := base frames ground track signal chain cli
+PV_CPPFLAGS := -D_XOPEN_SOURCE=700 $(LAYERS:%=-Ilib/%) $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PV_CFLAGS   := -std=c11 -Wall -Wextra
-PV_LDLIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lm -lpthread
+# Libraries by need: only the tools that do linear algebra link OpenBLAS and
+# LAPACKE, only those that transform histories link FFTW (tests link all).
+LIBS_BASE   := $(shell pkg-config --libs zlib 2>/dev/null) -lm -lpthread
+LIBS_FFT    := $(shell pkg-config --libs fftw3 2>/dev/null)
+LIBS_LA     := $(shell pkg-config --libs lapacke openblas 2>/dev/null)
+LA_TOOLS    := pvkernel pvcouple
+FFT_TOOLS   := pvifft pvstat
+PV_LDLIBS   := $(LIBS_LA) $(LIBS_FFT) $(LIBS_BASE)
 SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 PV_VARIANT_CFLAGS :=
 PV_VARIANT_LDFLAGS :=
@@ -47,7 +59,7 @@ ifeq ($(PV_BUILD_VERSION),)
 PV_BUILD_VERSION := unknown
 endif
 
-LIB_SRC   := $(sort $(wildcard lib/*.c))
+LIB_SRC   := $(sort $(foreach l,$(LAYERS),$(wildcard lib/$(l)/*.c)))
 TOOL_SRC  := $(sort $(wildcard tools/*.c))
 TEST_SRC  := $(sort $(wildcard tests/unit/*.c))
 BENCH_SRC := $(sort $(wildcard tests/bench/*.c))
@@ -56,7 +68,8 @@ LIB_OBJ   := $(LIB_SRC:%.c=$(B)/%.o)
 TOOL_OBJ  := $(TOOL_SRC:%.c=$(B)/%.o)
 TEST_OBJ  := $(TEST_SRC:%.c=$(B)/%.o)
 BENCH_OBJ := $(BENCH_SRC:%.c=$(B)/%.o)
-LIBPV     := $(B)/libporovib.a
+# archives in link order: a layer before the layers it uses
+LIBPV     := $(foreach l,$(call reverse,$(LAYERS)),$(B)/lib/libpv$(l).a)
 TOOLS     := $(TOOL_SRC:tools/%.c=$(B)/bin/%)
 TESTS     := $(TEST_SRC:tests/unit/%.c=$(B)/tests/%)
 BENCHES   := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
@@ -91,16 +104,20 @@ $(VERSION_H): FORCE
 version:
 	@echo $(PV_BUILD_VERSION)
 
-$(LIBPV): $(LIB_OBJ)
-	@rm -f $@
-	ar rcs $@ $^
+define layer_archive
+$(B)/lib/libpv$(1).a: $(patsubst %.c,$(B)/%.o,$(wildcard lib/$(1)/*.c))
+	@rm -f $$@
+	ar rcs $$@ $$^
+endef
+$(foreach l,$(LAYERS),$(eval $(call layer_archive,$(l))))
 
 # Static pattern rules: each object is a named prerequisite, not an
 # intermediate file that make would delete after the first build (and, once
 # the .d files name it, rebuild on the second).
 $(TOOLS): $(B)/bin/%: $(B)/tools/%.o $(LIBPV)
 	@mkdir -p $(dir $@)
-	$(CC) $(PV_VARIANT_LDFLAGS) $(LDFLAGS) $^ $(PV_LDLIBS) $(LDLIBS) -o $@
+	$(CC) $(PV_VARIANT_LDFLAGS) $(LDFLAGS) $^ $(if $(filter $*,$(LA_TOOLS)),$(LIBS_LA)) \
+	    $(if $(filter $*,$(FFT_TOOLS)),$(LIBS_FFT)) $(LIBS_BASE) $(LDLIBS) -o $@
 
 $(TESTS): $(B)/tests/%: $(B)/tests/unit/%.o $(LIBPV)
 	@mkdir -p $(dir $@)

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "blas.h"
 #include "casemeta.h"
 #include "couple.h"
 #include "qstream.h"
@@ -100,6 +101,7 @@ static void copy_case_meta(pv_meta *dst, const pv_meta *src)
 int main(int argc, char **argv)
 {
     pv_args *a = pv_tool_start(&tool, argc, argv);
+    pv_blas_single_thread();
     pv_err err = {0};
     const char *inname;
     FILE *in = pv_tool_open_input(&tool, a, &inname);

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "blas.h"
 #include "casemeta.h"
 #include "chainkeys.h"
 #include "ground.h"
@@ -472,6 +473,7 @@ static void run(const pv_args *a, const job *jb)
 int main(int argc, char **argv)
 {
     pv_args *a = pv_tool_start(&tool, argc, argv);
+    pv_blas_single_thread();
     job jb;
     memset(&jb, 0, sizeof jb);
     parse_case(a, &jb);

@@ -14,7 +14,7 @@ case ${PV_BIN:-} in
 esac
 unset MAKEFLAGS MAKELEVEL MFLAGS # a make of our own, not a sub-make of make check
 mk() { make -C "$top" --no-print-directory "$@"; }
-release=$(sed -n 's/^#define PV_RELEASE "\(.*\)"$/\1/p' "$top/lib/pv_common.h")
+release=$(sed -n 's/^#define PV_RELEASE "\(.*\)"$/\1/p' "$top/lib/base/pv_common.h")
 tools=$(cd "$top/tools" && ls *.c | sed 's/\.c$//')
 
 # ---- a second make does nothing: no command, no file touched
@@ -47,9 +47,9 @@ check cflags-O0-builds sh -c '[ "$1" -eq 0 ] && [ "$2" -eq "$3" ]' _ "$rc" "$n" 
 # a fresh build's second make compiles nothing (no intermediate objects deleted)
 mk VARIANT=$V CFLAGS=-O0 tools > o0b.log 2>&1
 check fresh-build-second-make-compiles-nothing sh -c '! grep -q -- " -c " o0b.log && ! grep -q "^rm " o0.log'
-cline=$(grep -E -- '-c lib/frame\.c ' o0.log)
+cline=$(grep -E -- '-c lib/frames/frame\.c ' o0.log)
 check cflags-O0-used sh -c 'case " $1 " in *" -O0 "*) ;; *) exit 1 ;; esac; case " $1 " in *" -O2 "*) exit 1 ;; esac' _ "$cline"
-check cflags-O0-keeps-include-paths sh -c 'case " $1 " in *" -Ilib "*) ;; *) exit 1 ;; esac' _ "$cline"
+check cflags-O0-keeps-include-paths sh -c 'case " $1 " in *" -Ilib/base "*) ;; *) exit 1 ;; esac' _ "$cline"
 
 # ---- the version
 ver=$(mk -s version)
@@ -66,7 +66,7 @@ check history-carries-version has info.txt "history: pvgen $release+$ver n1=2"
 # a new version recompiles what uses it (and relinks), nothing else; the same one nothing
 mk VARIANT=$V CFLAGS=-O0 PV_BUILD_VERSION=check.1 tools > v1.log 2>&1
 compiled=$(awk '{ for (i = 1; i < NF; i++) if ($i == "-c") print $(i + 1) }' v1.log | sort | tr '\n' ' ')
-check new-version-recompiles-its-users test "$compiled" = "lib/frame.c lib/tool.c "
+check new-version-recompiles-its-users test "$compiled" = "lib/cli/tool.c lib/frames/frame.c "
 check new-version-printed test "$("$top/build/$V/bin/pvcat" --version)" = "pvcat (porovib) $release+check.1"
 mk VARIANT=$V CFLAGS=-O0 PV_BUILD_VERSION=check.1 tools > v2.log 2>&1
 check same-version-rebuilds-nothing sh -c '! grep -q -- " -c " v2.log && ! grep -q "^ar " v2.log'

@@ -1,11 +1,11 @@
 /* Numbers with unit suffixes ("250km/h", "5MPa", "30Hz") converted to SI.
  * Each dimension lists the suffixes it accepts; the first one is its SI unit. */
-#include "cli.h"
-#include "cli_priv.h"
+#include "units.h"
 
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 

@@ -1,5 +1,5 @@
 /* Internals shared by the command-line modules (cli.c parses, cli_text.c
- * prints help and summaries, units.c converts quantities). */
+ * prints help and summaries). */
 #ifndef PV_CLI_PRIV_H
 #define PV_CLI_PRIV_H
 
@@ -29,11 +29,5 @@ struct pv_args {
 
 /* "[0, 300]", ">= 0", "<= 5" of a parameter's range in SI; "" when unchecked. */
 void pv_param_range_text(const pv_param *p, char *buf, size_t len);
-
-/* Length of the plain decimal number at the start of s ([+-]d[.d][e[+-]d]); 0 if none. */
-size_t pv_number_span(const char *s);
-
-/* The accepted suffixes of a dimension, "m/s, km/h", into buf. */
-void pv_unit_alternatives(pv_unit u, char *buf, size_t len);
 
 #endif

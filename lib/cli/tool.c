@@ -11,7 +11,6 @@
 #include <string.h>
 #include <unistd.h>
 
-#include <cblas.h>
 
 static int has_required(const pv_tool *t)
 {
@@ -106,9 +105,6 @@ pv_args *pv_tool_start(const pv_tool *t, int argc, char **argv)
     cmdline.argc = argc;
     cmdline.argv = argv;
     signal(SIGPIPE, SIG_DFL);
-    /* The tools parallelise over q themselves; OpenBLAS's own threads only
-     * contend with them (a 192x192 zgetrf spent most of its time syncing). */
-    openblas_set_num_threads(1);
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
             pv_usage(t, stdout);

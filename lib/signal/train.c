@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
+#include "units.h"
 #include "frame.h"
 #include "limits.h"
 #include "textfile.h"

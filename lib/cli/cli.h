@@ -12,6 +12,7 @@
 #include <stdio.h>
 
 #include "pv_common.h"
+#include "units.h"
 
 typedef enum {
     PV_P_DOUBLE, /* a number, optional unit suffix */
@@ -21,22 +22,6 @@ typedef enum {
     PV_P_BOOL,   /* y/n, yes/no, 1/0, true/false */
     PV_P_LIST    /* comma-separated numbers with the parameter's unit, or a:b:n range */
 } pv_ptype;
-
-typedef enum {
-    PV_U_NONE,       /* dimensionless */
-    PV_U_LENGTH,     /* m (also km, cm, mm) */
-    PV_U_SPEED,      /* m/s (also km/h) */
-    PV_U_FREQ,       /* Hz (also kHz) */
-    PV_U_ANGFREQ,    /* rad/s (also Hz, converted by 2 pi) */
-    PV_U_STRESS,     /* Pa (also kPa, MPa, GPa); moduli and pressures */
-    PV_U_DENSITY,    /* kg/m^3 (also t/m^3, g/cm^3) */
-    PV_U_FORCE,      /* N (also kN, MN) */
-    PV_U_TIME,       /* s (also ms) */
-    PV_U_WAVENUMBER, /* 1/m (also rad/m) */
-    PV_U_VISCOUS,    /* N s/m^4 (b = eta / k) */
-    PV_U_AREA,       /* m^2 (also cm^2) */
-    PV_U_INERTIA     /* m^4 (also cm^4) */
-} pv_unit;
 
 typedef struct {
     const char *name;
@@ -81,9 +66,6 @@ const char *pv_args_file(const pv_args *a, size_t i);
  * The string is owned by a and valid until the next call or pv_args_free. */
 const char *pv_args_summary(const pv_args *a);
 
-/* Parses one number with an optional unit suffix of dimension u into SI. */
-int pv_parse_quantity(const char *text, pv_unit u, double *out, pv_err *err);
-const char *pv_unit_si(pv_unit u); /* "m/s", ... ; "" for none */
 
 /* Full help: usage line, purpose, parameter table with defaults/units/ranges, example. */
 void pv_usage(const pv_tool *t, FILE *fp);
