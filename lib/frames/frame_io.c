@@ -252,23 +252,31 @@ static int inflate_payload(const rctx *c, const unsigned char *in, size_t in_len
     return 0;
 }
 
-int pv_read(pv_reader *r, pv_frame *f, pv_err *err)
-{
-    memset(f, 0, sizeof *f);
-    rctx c = {r, r->offset, err};
-    if (r->failed)
-        return rfail(&c, PV_ERR_FORMAT, "stream unusable after an earlier error");
+/* The fixed header of a frame, decoded. */
+typedef struct {
+    unsigned char raw[PV_FRAME_HEADER_BYTES];
+    unsigned kind, dtype, flags;
+    uint32_t meta_len;
+    uint64_t count, stored;
+    size_t es, bytes; /* element size, decoded payload bytes */
+} header;
 
-    unsigned char h[PV_FRAME_HEADER_BYTES];
-    size_t got = fread(h, 1, sizeof h, r->fp);
+static int check_sizes(const rctx *c, header *hd);
+
+/* Reads and validates the header: every size is checked before anything is
+ * allocated. Returns 1, 0 at a clean end of stream, -1 on error. */
+static int read_header(const rctx *c, header *hd)
+{
+    pv_reader *r = c->r;
+    unsigned char *h = hd->raw;
+    size_t got = fread(h, 1, PV_FRAME_HEADER_BYTES, r->fp);
     r->offset += got;
     if (got == 0 && !ferror(r->fp))
         return 0; /* clean end at a frame boundary */
-    if (got < sizeof h) {
+    if (got < PV_FRAME_HEADER_BYTES) {
         if (ferror(r->fp))
-            return rfail(&c, PV_ERR_RUNTIME, "read error in header: %s", strerror(errno));
-        return rfail(&c, PV_ERR_FORMAT,
-                     "truncated stream: header needs %d bytes, only %zu present",
+            return rfail(c, PV_ERR_RUNTIME, "read error in header: %s", strerror(errno));
+        return rfail(c, PV_ERR_FORMAT, "truncated stream: header needs %d bytes, only %zu present",
                      PV_FRAME_HEADER_BYTES, got);
     }
     if (memcmp(h, PV_FRAME_MAGIC, 4) != 0) {
@@ -276,98 +284,126 @@ int pv_read(pv_reader *r, pv_frame *f, pv_err *err)
         for (int i = 0; i < 4; i++)
             shown[i] = (h[i] >= 0x20 && h[i] < 0x7F) ? (char)h[i] : '?';
         shown[4] = '\0';
-        return rfail(&c, PV_ERR_FORMAT, "bad magic '%s' (not a porovib frame stream%s)", shown,
+        return rfail(c, PV_ERR_FORMAT, "bad magic '%s' (not a porovib frame stream%s)", shown,
                      r->frames ? ", or garbage after the last frame" : "");
     }
     uint32_t hcrc = get32(h + 32), hcalc = crc_update(0, h, 32);
     if (hcrc != hcalc && CRC_ENFORCED)
-        return rfail(&c, PV_ERR_FORMAT, "header CRC mismatch (stored 0x%08x, computed 0x%08x)",
-                     hcrc, hcalc);
-    unsigned version = get16(h + 4), kind = get16(h + 6), dtype = get16(h + 8);
-    unsigned flags = get16(h + 10);
-    uint32_t meta_len = get32(h + 12);
-    uint64_t count = get64(h + 16), stored = get64(h + 24);
+        return rfail(c, PV_ERR_FORMAT, "header CRC mismatch (stored 0x%08x, computed 0x%08x)", hcrc,
+                     hcalc);
+    unsigned version = get16(h + 4);
+    hd->kind = get16(h + 6);
+    hd->dtype = get16(h + 8);
+    hd->flags = get16(h + 10);
+    hd->meta_len = get32(h + 12);
+    hd->count = get64(h + 16);
+    hd->stored = get64(h + 24);
     if (version != PV_FRAME_VERSION)
-        return rfail(&c, PV_ERR_FORMAT, "unsupported format version %u (this reader knows %d)",
-                     version, PV_FRAME_VERSION);
-    if (kind < 1 || kind > PV_KIND_MAX)
-        return rfail(&c, PV_ERR_FORMAT, "unknown frame kind %u", kind);
-    size_t es = pv_dtype_size((int)dtype);
-    if (!es)
-        return rfail(&c, PV_ERR_FORMAT, "unknown dtype %u", dtype);
-    if (flags & ~FLAGS_KNOWN)
-        return rfail(&c, PV_ERR_FORMAT, "unknown flag bits 0x%04x", flags & ~FLAGS_KNOWN);
-    if (meta_len > PV_META_MAX_BYTES)
-        return rfail(&c, PV_ERR_FORMAT, "metadata length %lu exceeds the limit of %u bytes",
-                     (unsigned long)meta_len, PV_META_MAX_BYTES);
-    if (count > PV_PAYLOAD_MAX_BYTES / es)
-        return rfail(&c, PV_ERR_FORMAT,
-                     "element count %llu (%s) exceeds the payload limit of %llu bytes",
-                     (unsigned long long)count, pv_dtype_name((int)dtype),
+        return rfail(c, PV_ERR_FORMAT, "unsupported format version %u (this reader knows %d)", version,
+                     PV_FRAME_VERSION);
+    if (hd->kind < 1 || hd->kind > PV_KIND_MAX)
+        return rfail(c, PV_ERR_FORMAT, "unknown frame kind %u", hd->kind);
+    hd->es = pv_dtype_size((int)hd->dtype);
+    if (!hd->es)
+        return rfail(c, PV_ERR_FORMAT, "unknown dtype %u", hd->dtype);
+    if (hd->flags & ~FLAGS_KNOWN)
+        return rfail(c, PV_ERR_FORMAT, "unknown flag bits 0x%04x", hd->flags & ~FLAGS_KNOWN);
+    return check_sizes(c, hd);
+}
+
+/* The metadata, payload and stored lengths against the limits and each other. */
+static int check_sizes(const rctx *c, header *hd)
+{
+    if (hd->meta_len > PV_META_MAX_BYTES)
+        return rfail(c, PV_ERR_FORMAT, "metadata length %lu exceeds the limit of %u bytes",
+                     (unsigned long)hd->meta_len, PV_META_MAX_BYTES);
+    if (hd->count > PV_PAYLOAD_MAX_BYTES / hd->es)
+        return rfail(c, PV_ERR_FORMAT, "element count %llu (%s) exceeds the payload limit of %llu bytes",
+                     (unsigned long long)hd->count, pv_dtype_name((int)hd->dtype),
                      (unsigned long long)PV_PAYLOAD_MAX_BYTES);
-    size_t raw = (size_t)(count * es);
-    if (flags & FLAG_DEFLATE) {
-        uLong bound = compressBound((uLong)raw);
-        if (stored < 8 || stored > bound || raw / DEFLATE_MAX_RATIO > stored)
-            return rfail(&c, PV_ERR_FORMAT,
-                         "stored length %llu is implausible for %zu bytes deflated",
-                         (unsigned long long)stored, raw);
-    } else if (stored != raw) {
-        return rfail(&c, PV_ERR_FORMAT,
-                     "stored length %llu differs from the %zu bytes of %llu %s elements",
-                     (unsigned long long)stored, raw, (unsigned long long)count,
-                     pv_dtype_name((int)dtype));
+    hd->bytes = (size_t)(hd->count * hd->es);
+    if (hd->flags & FLAG_DEFLATE) {
+        uLong bound = compressBound((uLong)hd->bytes);
+        if (hd->stored < 8 || hd->stored > bound || hd->bytes / DEFLATE_MAX_RATIO > hd->stored)
+            return rfail(c, PV_ERR_FORMAT, "stored length %llu is implausible for %zu bytes deflated",
+                         (unsigned long long)hd->stored, hd->bytes);
+    } else if (hd->stored != hd->bytes) {
+        return rfail(c, PV_ERR_FORMAT, "stored length %llu differs from the %zu bytes of %llu %s elements",
+                     (unsigned long long)hd->stored, hd->bytes, (unsigned long long)hd->count,
+                     pv_dtype_name((int)hd->dtype));
     }
+    return 1;
+}
 
-    unsigned char *meta = NULL, *payload = NULL;
-    if (read_growing(&c, meta_len, &meta, "metadata") != 0)
+/* Metadata, payload and trailer; the trailer CRC covers all three. */
+static int read_body(const rctx *c, const header *hd, unsigned char **meta, unsigned char **payload)
+{
+    *meta = *payload = NULL;
+    if (read_growing(c, hd->meta_len, meta, "metadata") != 0)
         return -1;
-    if (read_growing(&c, (size_t)stored, &payload, "payload") != 0) {
-        free(meta);
+    if (read_growing(c, (size_t)hd->stored, payload, "payload") != 0)
         return -1;
-    }
     unsigned char t[4];
-    if (read_exact(&c, t, 4, "trailer CRC") != 0)
-        goto fail;
-    uint32_t tcalc = crc_update(crc_update(crc_update(0, h, sizeof h), meta, meta_len), payload,
-                                (size_t)stored);
-    if (get32(t) != tcalc && CRC_ENFORCED) {
-        rfail(&c, PV_ERR_FORMAT, "CRC mismatch (stored 0x%08lx, computed 0x%08lx)",
-              (unsigned long)get32(t), (unsigned long)tcalc);
-        goto fail;
-    }
+    if (read_exact(c, t, 4, "trailer CRC") != 0)
+        return -1;
+    uint32_t tcalc = crc_update(crc_update(crc_update(0, hd->raw, sizeof hd->raw), *meta, hd->meta_len),
+                                *payload, (size_t)hd->stored);
+    if (get32(t) != tcalc && CRC_ENFORCED)
+        return rfail(c, PV_ERR_FORMAT, "CRC mismatch (stored 0x%08lx, computed 0x%08lx)",
+                     (unsigned long)get32(t), (unsigned long)tcalc);
+    return 0;
+}
 
+/* The payload as host doubles: inflated if it was deflated. */
+static int decode_payload(const rctx *c, const header *hd, unsigned char **payload)
+{
+    if (hd->flags & FLAG_DEFLATE) {
+        unsigned char *dec = hd->bytes ? malloc(hd->bytes) : NULL;
+        if (hd->bytes && !dec)
+            return rfail(c, PV_ERR_RUNTIME, "out of memory for %zu payload bytes", hd->bytes);
+        if (inflate_payload(c, *payload, (size_t)hd->stored, dec, hd->bytes) != 0) {
+            free(dec);
+            return -1;
+        }
+        free(*payload);
+        *payload = dec;
+    } else if (hd->bytes == 0) {
+        free(*payload);
+        *payload = NULL;
+    }
+    if (!host_is_le())
+        swap64(*payload, hd->bytes);
+    return 0;
+}
+
+int pv_read(pv_reader *r, pv_frame *f, pv_err *err)
+{
+    memset(f, 0, sizeof *f);
+    rctx c = {r, r->offset, err};
+    if (r->failed)
+        return rfail(&c, PV_ERR_FORMAT, "stream unusable after an earlier error");
+    header hd;
+    int rc = read_header(&c, &hd);
+    if (rc <= 0)
+        return rc;
+    unsigned char *meta = NULL, *payload = NULL;
     char why[256];
-    if (pv_meta_decode(&f->meta, (const char *)meta, meta_len, why, sizeof why) != 0) {
+    if (read_body(&c, &hd, &meta, &payload) != 0)
+        goto fail;
+    if (pv_meta_decode(&f->meta, (const char *)meta, hd.meta_len, why, sizeof why) != 0) {
         rfail(&c, PV_ERR_FORMAT, "%s", why);
         goto fail;
     }
     free(meta);
     meta = NULL;
-    if (flags & FLAG_DEFLATE) {
-        unsigned char *dec = raw ? malloc(raw) : NULL;
-        if (raw && !dec) {
-            rfail(&c, PV_ERR_RUNTIME, "out of memory for %zu payload bytes", raw);
-            goto fail;
-        }
-        if (inflate_payload(&c, payload, (size_t)stored, dec, raw) != 0) {
-            free(dec);
-            goto fail;
-        }
-        free(payload);
-        payload = dec;
-    } else if (raw == 0) {
-        free(payload);
-        payload = NULL;
-    }
-    if (!host_is_le())
-        swap64(payload, raw);
-    f->kind = (pv_kind)kind;
-    f->dtype = (pv_dtype)dtype;
-    f->count = count;
+    if (decode_payload(&c, &hd, &payload) != 0)
+        goto fail;
+    f->kind = (pv_kind)hd.kind;
+    f->dtype = (pv_dtype)hd.dtype;
+    f->count = hd.count;
     f->data = payload;
-    r->last_stored = stored;
-    r->last_deflated = (flags & FLAG_DEFLATE) != 0;
+    r->last_stored = hd.stored;
+    r->last_deflated = (hd.flags & FLAG_DEFLATE) != 0;
     r->frames++;
     return 1;
 
