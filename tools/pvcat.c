@@ -1,9 +1,7 @@
 /* pvcat: concatenate frame streams, re-write them with another compression,
  * pick frames or edit metadata; every frame is fully validated on the way. */
-#include <stdlib.h>
-#include <string.h>
-
 #include "frameset.h"
+#include "metaset.h"
 #include "tool.h"
 
 static const pv_param params[] = {
@@ -30,23 +28,9 @@ static const pv_tool tool = {
 
 static void apply_set(pv_frame *f, const char *set)
 {
-    char *copy = strdup(set);
-    if (!copy)
-        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-    for (char *item = strtok(copy, ";"); item; item = strtok(NULL, ";")) {
-        char *eq = strchr(item, '=');
-        if (!eq)
-            pv_tool_fail(&tool, PV_ERR_USAGE, "set=%s: '%s' is not KEY=VALUE", set, item);
-        *eq = '\0';
-        if (!pv_meta_valid_key(item))
-            pv_tool_fail(&tool, PV_ERR_USAGE,
-                         "set=%s: invalid key '%s' (allowed: A-Z a-z 0-9 _ . : -)", set, item);
-        if (!eq[1])
-            pv_meta_del(&f->meta, item);
-        else if (pv_meta_set(&f->meta, item, "%s", eq + 1) != 0)
-            pv_tool_fail(&tool, PV_ERR_USAGE, "set=%s: invalid value for '%s'", set, item);
-    }
-    free(copy);
+    pv_err err = {0, ""};
+    if (pv_metaset_apply(&f->meta, set, &err) != 0)
+        pv_tool_die(&tool, &err);
 }
 
 int main(int argc, char **argv)

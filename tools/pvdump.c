@@ -7,6 +7,7 @@
 
 #include "frameset.h"
 #include "npy.h"
+#include "select.h"
 #include "tool.h"
 
 static const pv_param params[] = {
@@ -52,55 +53,6 @@ static void layout_free(layout *l)
     l->naxes = 0;
 }
 
-/* Which axis a select term names: its label, else its 1-based number. */
-static int find_axis(const layout *l, const char *spec)
-{
-    for (int i = 0; i < l->naxes; i++)
-        if (strcmp(l->ax[i].label, spec) == 0)
-            return i;
-    char *end;
-    long k = strtol(spec, &end, 10);
-    if (*spec && !*end && k >= 1 && k <= l->naxes)
-        return (int)k - 1;
-    return -1;
-}
-
-static void apply_select(layout *l, const char *select, uint64_t index)
-{
-    if (!select)
-        return;
-    char *copy = strdup(select);
-    for (char *term = strtok(copy, ","); term; term = strtok(NULL, ",")) {
-        char *colon = strchr(term, ':');
-        if (!colon)
-            pv_tool_fail(&tool, PV_ERR_USAGE, "select=%s: expected AXIS:NAME_OR_INDEX", select);
-        *colon = '\0';
-        const char *what = colon + 1;
-        int i = find_axis(l, term);
-        if (i < 0)
-            pv_tool_fail(&tool, PV_ERR_FORMAT, "frame %llu has no axis '%s' (select=%s)",
-                         (unsigned long long)index, term, select);
-        pv_axis *ax = &l->ax[i];
-        long j = pv_axis_find_label(ax, what);
-        if (j < 0) {
-            char *end;
-            j = strtol(what, &end, 10);
-            if (!*what || *end || j < 0 || (size_t)j >= ax->n) {
-                char names[256] = "";
-                size_t n = 0;
-                for (size_t k = 0; ax->labels && k < ax->n && n < sizeof names; k++)
-                    n += (size_t)snprintf(names + n, sizeof names - n, "%s%s", k ? ", " : "",
-                                          ax->labels[k]);
-                pv_tool_fail(&tool, PV_ERR_USAGE,
-                             "select: no '%s' on axis %d '%s' (%s%sindex 0..%zu)", what, i + 1,
-                             ax->label, names, *names ? "; or " : "", ax->n - 1);
-            }
-        }
-        l->fixed[i] = j;
-    }
-    free(copy);
-}
-
 static void load_layout(layout *l, const pv_frame *f, const char *select, uint64_t index)
 {
     pv_err err;
@@ -108,12 +60,11 @@ static void load_layout(layout *l, const pv_frame *f, const char *select, uint64
         pv_tool_fail(&tool, PV_ERR_FORMAT, "frame %llu: %s", (unsigned long long)index,
                      err.msg);
     l->naxes = pv_frame_naxes(f);
-    for (int i = 0; i < l->naxes; i++) {
+    for (int i = 0; i < l->naxes; i++)
         if (pv_frame_axis(f, i + 1, &l->ax[i], &err) != 0)
             pv_tool_die(&tool, &err);
-        l->fixed[i] = -1;
-    }
-    apply_select(l, select, index);
+    if (pv_select_parse(select, l->ax, l->naxes, index, l->fixed, &err) != 0)
+        pv_tool_die(&tool, &err);
 }
 
 /* ---- text and CSV ---- */
