@@ -14,6 +14,7 @@
 
 #define TRAIN_FILE_MAX ((size_t)1 << 20)
 #define TRAIN_AXLES_MAX 100000
+#define LINE_WORDS 33 /* words of a line kept by the parser */
 
 void pv_train_free(pv_train *t)
 {
@@ -124,7 +125,8 @@ static int bad(const where *w, const char *fmt, ...)
     return pv_fail(w->err, PV_ERR_USAGE, "%s:%d: %s", w->fname, w->line, what);
 }
 
-/* Splits s at blanks into at most max words (modifies s). */
+/* Splits s at blanks into at most max words (modifies s); returns max + 1,
+ * with words[0..max-1] set, when there are more. */
 static int split(char *s, char **words, int max)
 {
     int n = 0;
@@ -186,8 +188,9 @@ int pv_train_parse(const char *text, const char *fname, pv_train *t, pv_err *err
         char *hash = strchr(ln, '#');
         if (hash)
             *hash = '\0';
-        char *wd[8];
-        int nw = split(ln, wd, 6);
+        /* a name line: "name" and up to 32 words, all that fit in t->name */
+        char *wd[LINE_WORDS];
+        int nw = split(ln, wd, LINE_WORDS);
         if (nw == 0)
             continue;
         if (strcmp(wd[0], "name") == 0) {
@@ -197,7 +200,7 @@ int pv_train_parse(const char *text, const char *fname, pv_train *t, pv_err *err
             }
             /* the name is the rest of the line, words joined by one blank */
             t->name[0] = '\0';
-            for (int i = 1; i < nw; i++) {
+            for (int i = 1; i < nw && i < LINE_WORDS; i++) {
                 size_t l = strlen(t->name);
                 snprintf(t->name + l, sizeof t->name - l, "%s%s", i > 1 ? " " : "", wd[i]);
             }
