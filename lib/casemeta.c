@@ -78,6 +78,7 @@ int pv_meta_get_list(const pv_meta *m, const char *key, double **v, size_t *n, p
         double x = strtod(c, &end);
         if (end == c || errno || (*end && *end != ',')) {
             free(out);
+            *n = 0;
             return pv_fail(err, PV_ERR_FORMAT, "bad number in metadata '%s=%s'", key, s);
         }
         out[(*n)++] = x;
