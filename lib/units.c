@@ -5,6 +5,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -124,7 +125,12 @@ int pv_parse_quantity(const char *text, pv_unit u, double *out, pv_err *err)
     }
     for (int i = 0; i < 8 && d->alts[i].suffix; i++) {
         if (strcmp(sfx, d->alts[i].suffix) == 0) {
-            *out = v * d->alts[i].factor;
+            /* in SI too: 1e308km is no more a number than 1e309 */
+            double si = v * d->alts[i].factor;
+            if (!isfinite(si) || (si != 0 && fabs(si) < DBL_MIN))
+                return pv_fail(err, PV_ERR_USAGE, "'%s' is out of the range of a double in SI",
+                               text);
+            *out = si;
             return 0;
         }
     }
