@@ -119,7 +119,7 @@ if [ -w /dev/full ]; then
 fi
 
 # The fuzzing seeds through the tools: no crash, the right class of status.
-corpus=$top/tests/fuzz/corpus
+corpus=$top/tests/fuzz/corpus/frame
 n=0 bad=0
 for f in "$corpus"/*; do
     [ -f "$f" ] || continue

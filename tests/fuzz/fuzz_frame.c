@@ -75,9 +75,11 @@ static int pv_fuzz_read(const uint8_t *data, size_t size)
     return rc < 0 ? -1 : frames;
 }
 
+#ifndef PV_FUZZ_REPLAY
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     pv_fuzz_read(data, size);
     return 0;
 }
+#endif

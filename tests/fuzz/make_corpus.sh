@@ -1,24 +1,155 @@
 #!/usr/bin/env bash
-# Regenerates the seed corpus (small valid and invalid streams) from the
-# tools in bin/ (run `make` first). ok_* must read cleanly, bad_* must not.
+# Regenerates the hand-made seed corpora in tests/fuzz/corpus/<harness>/
+# (run `make` first: the frame and meta seeds come from the tools in bin/).
+# ok_* seeds must be accepted by their harness, bad_* refused; the replay
+# test checks both in `make check`. Only the seeds written here are
+# rewritten; inputs found by the fuzzer and kept as regression seeds
+# (ok_fz_*, bad_fz_*) are left alone. What each harness's input looks like is
+# described at the top of tests/fuzz/fuzz_<harness>.c.
 set -eu
 top=$(cd "$(dirname "$0")/../.." && pwd)
 c=$top/tests/fuzz/corpus
 PATH=$top/bin:$PATH
-rm -f "$c"/ok_* "$c"/bad_*
-pvgen n1=4 > "$c/ok_f64.pv"
-pvgen n1=8 n2=2 labels2=ux,uz label2=component dtype=c128 compress=9 > "$c/ok_c128_deflate.pv"
-pvgen n1=3 coords1=0.5,1,4 unit1=m label1=x nframes=3 kind=ground > "$c/ok_three_frames.pv"
-pvgen n1=5 func=nan d1=0.25 unit1=s label1=t kind=history > "$c/ok_nan_inf.pv"
-pvgen n1=2 | pvcat 'set=n1=3;note=payload and axes disagree' > "$c/ok_axes_mismatch.pv"
-: > "$c/ok_empty.pv"
-head -c 50 "$c/ok_f64.pv" > "$c/bad_truncated_meta.pv"
-head -c 20 "$c/ok_f64.pv" > "$c/bad_truncated_header.pv"
-size=$(wc -c < "$c/ok_c128_deflate.pv")
-head -c $((size - 1)) "$c/ok_c128_deflate.pv" > "$c/bad_truncated_trailer.pv"
-printf 'not a frame stream at all, just text\n' > "$c/bad_magic.pv"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$c"/{frame,args,train,meta,select,set}
+
+# ---- frame: streams ----
+f=$c/frame
+pvgen n1=4 > "$f/ok_f64.pv"
+pvgen n1=8 n2=2 labels2=ux,uz label2=component dtype=c128 compress=9 > "$f/ok_c128_deflate.pv"
+pvgen n1=3 coords1=0.5,1,4 unit1=m label1=x nframes=3 kind=ground > "$f/ok_three_frames.pv"
+pvgen n1=5 func=nan d1=0.25 unit1=s label1=t kind=history > "$f/ok_nan_inf.pv"
+pvgen n1=2 | pvcat 'set=n1=3;note=payload and axes disagree' > "$f/ok_axes_mismatch.pv"
+: > "$f/ok_empty.pv"
+head -c 50 "$f/ok_f64.pv" > "$f/bad_truncated_meta.pv"
+head -c 20 "$f/ok_f64.pv" > "$f/bad_truncated_header.pv"
+size=$(wc -c < "$f/ok_c128_deflate.pv")
+head -c $((size - 1)) "$f/ok_c128_deflate.pv" > "$f/bad_truncated_trailer.pv"
+printf 'not a frame stream at all, just text\n' > "$f/bad_magic.pv"
 # one flipped byte in the payload of the first frame: a CRC mismatch
-cp "$c/ok_three_frames.pv" "$c/bad_flipped_byte.pv"
-printf '\377' | dd of="$c/bad_flipped_byte.pv" bs=1 seek=150 conv=notrunc status=none
-{ cat "$c/ok_f64.pv"; printf 'PVFRtrailing garbage after a good frame...'; } > "$c/bad_trailing.pv"
-ls -l "$c"
+cp "$f/ok_three_frames.pv" "$f/bad_flipped_byte.pv"
+printf '\377' | dd of="$f/bad_flipped_byte.pv" bs=1 seek=150 conv=notrunc status=none
+{ cat "$f/ok_f64.pv"; printf 'PVFRtrailing garbage after a good frame...'; } > "$f/bad_trailing.pv"
+
+# ---- args: command-line words, one per line; NUL; the par= file ----
+a=$c/args
+: > "$a/ok_empty"
+printf 'speed=250km/h\nz=-3.5 m\nfmax=1kHz\nomega=5Hz\nE=5MPa\nrho=2t/m^3\nforce=150kN\nT=500ms\nq=-0.1rad/m\nb=1e6 N s/m^4\nA=5cm^2\nI=2.5e4mm^4' > "$a/ok_units"
+printf 'freqs=1,2.5,10Hz\ndepths=1:30:30\nys=-5,0,5km\nhydraulic=impermeable-dpdz\nverbose=yes\nn=16\nseed=-3\nverbose=FALSE' > "$a/ok_lists"
+printf 'a.pv\ndir/x=y.pv\nname=two words\nlabel=' > "$a/ok_files"
+printf 'n=3\npar=@\nratio=0.25\0# comment line\nspeed=70km/h z=2 label="a b"\nfreqs=5:80:16  # trailing\n\n' > "$a/ok_par"
+printf 'par=@\0speed=1\r\nz=2\r\nname="it'"'"'s \\ $x"\r\n' > "$a/ok_par_crlf"
+printf 'formt=csv' > "$a/bad_unknown_key"
+printf 'speed=2000km/h' > "$a/bad_range"
+printf 'speed=5MPa' > "$a/bad_unit_dimension"
+printf 'z=nan' > "$a/bad_nan"
+printf 'z=0x10' > "$a/bad_hex"
+printf 'hydraulic=permeabel' > "$a/bad_choice"
+printf 'verbose=maybe' > "$a/bad_bool"
+printf 'ys=0:1:0' > "$a/bad_list_count"
+printf 'freqs=1,,2' > "$a/bad_list_empty"
+printf 'n=1.5' > "$a/bad_int"
+printf 'a\nb\nc' > "$a/bad_too_many_files"
+printf -- '-v' > "$a/bad_option"
+printf 'par=@\0par=@\n' > "$a/bad_par_self"
+printf 'par=@\0label="open\n' > "$a/bad_par_quote"
+printf 'par=@\0n=1\0n=2\n' > "$a/bad_par_nul"
+printf 'par=@\0x.pv\n' > "$a/bad_par_file_word"
+printf 'par=@\0speed=1\nspeed=fast\n' > "$a/bad_par_value"
+printf 'par=no-such-par-file' > "$a/bad_par_missing"
+
+# ---- train: train files ----
+t=$c/train
+printf 'name test\nunits kN\n0 150\n2.5 150\n' > "$t/ok_simple"
+printf '0 152kN\n2.5 152 kN\n19 150000N\n21.5 0.15MN\n' > "$t/ok_inline_units"
+printf '# header\r\nname two  words here\r\n0 1MN # comment\r\n\t3.0\t1MN\r\n' > "$t/ok_comments_crlf"
+printf '0 100kN' > "$t/ok_single"
+printf 'units MN\n0 0.1\n+2.5e0 .1\n300cm 0.1\n' > "$t/ok_forms"
+: > "$t/bad_empty"
+printf '# nothing but a comment\nname x\n' > "$t/bad_no_axles"
+printf '0 150\n' > "$t/bad_no_unit"
+printf '1 150kN\n' > "$t/bad_first_not_zero"
+printf '0 1kN\n0 1kN\n' > "$t/bad_duplicate"
+printf '0 1kN\n5 1kN\n3 1kN\n' > "$t/bad_order"
+printf '0 -1kN\n' > "$t/bad_negative_load"
+printf 'units kN\n0 0\n' > "$t/bad_zero_load"
+printf 'axles 3\n' > "$t/bad_keyword"
+printf 'units lb\n0 1\n' > "$t/bad_units"
+printf '0 1kN\n\0002 1kN\n' > "$t/bad_nul"
+printf '0 1kN\n2MPa 1kN\n' > "$t/bad_position_unit"
+printf 'name\n0 1kN\n' > "$t/bad_name_empty"
+printf '0 1 kN extra\n' > "$t/bad_too_many_words"
+printf '0 1kN\n2 nan\n' > "$t/bad_nan_load"
+
+# ---- meta: metadata text of one frame ----
+m=$c/meta
+# frame 0 of each stream of a small pipeline
+meta_of() { # FILE: the metadata text of its first frame
+    local len
+    len=$(od -An -t u4 -j 12 -N 4 "$1" | tr -d ' ')
+    tail -c +37 "$1" | head -c "$len"
+}
+(cd "$tmp" && pvkernel speed=70km/h fmax=5 modes=4 window=4 nq=8 z=2 > g.pv &&
+    pvcouple g.pv > c.pv && pvload train=single c.pv > l.pv &&
+    pvifft components=vz,pf l.pv > h.pv 2>/dev/null && pvstat h.pv > s.pv)
+for k in g:ground c:coupled l:loaded h:history s:stat; do
+    meta_of "$tmp/${k%%:*}.pv" > "$m/ok_${k#*:}"
+done
+pvgen n1=4 label1=f unit1=Hz n2=3 labels2=ux,uy,uz label2=component | pvcat set=soil.elastic=1 \
+    'set=soil.lambda=1e7;soil.mu=1e7;soil.rho=1800;soil.delta=0.05' > "$tmp/e.pv"
+meta_of "$tmp/e.pv" > "$m/ok_elastic_soil"
+printf 'n1=3\nlabels1=a,b,c\nn2=2\ncoords2=-1,1e300\n' > "$m/ok_axes_only"
+printf 'receivers.y=1,2,3,\nreceivers.z=\n' > "$m/ok_lists_only"
+printf 'no equals sign\n' > "$m/bad_not_meta"
+printf 'n1=3' > "$m/bad_no_newline"
+printf 'soil.elastic=0\nsoil.lambda=1e7\nsoil.mu=-1\nsoil.rho=1800\nsoil.delta=0\n' > "$m/bad_soil_mu"
+printf 'n1=2\nlabel1=component\nlabels1=ux,uz\nn2=1\nlabel2=receiver\nlabels2=r0\nn3=1\nlabel3=hydraulic\nlabels3=\n' > "$m/bad_chain_empty_name"
+printf 'n1=2\nn3=4\n' > "$m/bad_axes_gap"
+printf 'n1=3\nfuzz.count=2\n' > "$m/bad_count_mismatch"
+printf 'n1=1\nlabel1=%s\n' "$(printf 'x%.0s' $(seq 70))" > "$m/bad_label_too_long"
+printf 'n1=3\ncoords1=1,2\n' > "$m/bad_coords_count"
+printf 'n1=-1\nreceivers.y=1,x\n' > "$m/bad_size_and_list"
+
+# ---- select: select= line, frames= line, then the frame's metadata ----
+s=$c/select
+printf '\n\n' > "$s/ok_none"
+printf 'component:uz\n0,2,5-9\n' > "$s/ok_name"
+printf '2:1,f:3\n7-\n' > "$s/ok_index_number"
+printf 'component:ux,component:2\n0\n' > "$s/ok_override"
+printf 'receiver:r1\n1-3,10\nn1=2\nlabel1=t\nn2=2\nlabel2=receiver\nlabels2=r0,r1\n' > "$s/ok_custom_axes"
+printf '4:1\n\n' > "$s/ok_unlabelled"
+printf ',,component:uy,,z:0\n18446744073709551615\n' > "$s/ok_empty_terms"
+printf 'component\n\n' > "$s/bad_no_colon"
+printf 'depth:1\n\n' > "$s/bad_no_axis"
+printf 'component:uq\n\n' > "$s/bad_name"
+printf 'f:4\n\n' > "$s/bad_index"
+printf 'f:-1\n\n' > "$s/bad_negative"
+printf '\n1,,2\n' > "$s/bad_frames_syntax"
+printf '\n5-3\n' > "$s/bad_frames_range"
+printf '\n%s\n' "$(seq -s, 0 64)" > "$s/bad_frames_many"
+printf '\n18446744073709551616\n' > "$s/bad_frames_overflow"
+printf 'f:1\n\nn1=3\nfuzz.count=2\n' > "$s/bad_axes_mismatch"
+printf '1:0\n\nn1=0\n' > "$s/bad_empty_axis"
+
+# ---- set: the set= text; NUL; the metadata of the frame it edits ----
+e=$c/set
+printf 'note=hello' > "$e/ok_one"
+printf 'label1=;unit1=' > "$e/ok_delete"
+printf 'n1=3' > "$e/ok_axis_mismatch"
+printf 'history=edited' > "$e/ok_history"
+printf 'a=1;b=2;a=3;;c=x=y;b=' > "$e/ok_many"
+printf 'note=Gr\303\274\303\237\te' > "$e/ok_utf8_tab"
+printf 'k=v;k2=\0n1=2\nk=old\nk=older\nk2=gone\n' > "$e/ok_with_meta"
+: > "$e/ok_empty"
+printf 'x' > "$e/bad_no_equals"
+printf 'a b=1' > "$e/bad_key"
+printf 'v=a\001b' > "$e/bad_value_control"
+printf 'v=\377' > "$e/bad_utf8"
+printf 'a=1;b' > "$e/bad_later_item"
+printf '=1' > "$e/bad_empty_key"
+printf 'v=a\nb' > "$e/bad_newline"
+
+for h in frame args train meta select set; do
+    printf '%-7s %3d seeds\n' "$h" "$(find "$c/$h" -type f | wc -l)"
+done
