@@ -405,6 +405,11 @@ static int parse_list(const pv_param *p, const char *s, pval *v, pv_err *err)
     }
     for (size_t j = 0; j < n; j++) {
         char txt[64];
+        if (!isfinite(vals[j])) { /* a range whose step overflows: -1e308:1e308:3 */
+            pv_fail(err, PV_ERR_USAGE, "%s=%s: value %zu is out of the range of a double",
+                    p->name, s, j + 1);
+            goto out;
+        }
         snprintf(txt, sizeof txt, "%g", vals[j]);
         if (check_range(p, txt, vals[j], err) != 0)
             goto out;
