@@ -1,6 +1,7 @@
 #include "casemeta.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -76,7 +77,7 @@ int pv_meta_get_list(const pv_meta *m, const char *key, double **v, size_t *n, p
         char *end;
         errno = 0;
         double x = strtod(c, &end);
-        if (end == c || errno || (*end && *end != ',')) {
+        if (end == c || errno || !isfinite(x) || (*end && *end != ',')) {
             free(out);
             *n = 0;
             return pv_fail(err, PV_ERR_FORMAT, "bad number in metadata '%s=%s'", key, s);

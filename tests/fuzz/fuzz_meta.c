@@ -93,7 +93,8 @@ static int meta_lists(const pv_frame *f)
         if (n > commas + 1 || (n && !v))
             abort();
         for (size_t j = 0; j < n; j++)
-            (void)v[j];
+            if (!isfinite(v[j]))
+                abort(); /* receivers and frequencies are finite numbers */
         free(v);
         ok = META_LIST;
     }
