@@ -159,6 +159,9 @@ static int parse_load(const where *w, const char *text, double unit, double *out
         if (unit <= 0)
             return bad(w, "axle load '%s' has no unit: write it as 152kN or 152000N, or add a "
                           "line 'units kN'", text);
+        if (!isfinite(v * unit))
+            return bad(w, "axle load '%s' (in units of %g N) is out of the range of a double",
+                       text, unit);
         *out = v * unit;
         return 0;
     }
