@@ -4,6 +4,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -124,8 +125,9 @@ int pv_parse_quantity(const char *text, pv_unit u, double *out, pv_err *err)
     }
     for (int i = 0; i < 8 && d->alts[i].suffix; i++) {
         if (strcmp(sfx, d->alts[i].suffix) == 0) {
+            /* in SI too: 1e308km is no more a number than 1e309, 1e-320mm no more than 0 */
             double si = v * d->alts[i].factor;
-            if (!isfinite(si) || (si == 0 && v != 0))
+            if (!isfinite(si) || (si != 0 && fabs(si) < DBL_MIN) || (si == 0 && v != 0))
                 return pv_fail(err, PV_ERR_USAGE, "'%s' is out of the range of a double in SI (%s)",
                                text, pv_unit_si(u));
             *out = si;

@@ -128,7 +128,8 @@ static int bad(const where *w, const char *fmt, ...)
     return pv_fail(w->err, PV_ERR_USAGE, "%s:%d: %s", w->fname, w->line, what);
 }
 
-/* Splits s at blanks into at most max words (modifies s). */
+/* Splits s at blanks into at most max words (modifies s); returns max + 1,
+ * with words[0..max-1] set, when there are more. */
 static int split(char *s, char **words, int max)
 {
     int n = 0;
@@ -161,9 +162,10 @@ static int parse_load(const where *w, const char *text, double unit, double *out
         if (unit <= 0)
             return bad(w, "axle load '%s' has no unit: write it as 152kN or 152000N, or add a "
                           "line 'units kN'", text);
+        if (!isfinite(v * unit))
+            return bad(w, "axle load '%s' (in units of %g N) is out of the range of a double",
+                       text, unit);
         *out = v * unit;
-        if (!isfinite(*out))
-            return bad(w, "axle load '%s' is out of range", text);
         return 0;
     }
     pv_err e = {0};
