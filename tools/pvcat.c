@@ -2,6 +2,7 @@
  * pick frames or edit metadata; every frame is fully validated on the way. */
 #include "frameset.h"
 #include "metaset.h"
+#include "qstream.h"
 #include "tool.h"
 
 static const pv_param params[] = {
@@ -62,9 +63,11 @@ int main(int argc, char **argv)
         int rc = 0;
         while (!pv_frameset_done(&pick, index) && (rc = pv_read(r, &f, &err)) > 0) {
             if (pv_frameset_has(&pick, index)) {
-                if (set) {
+                if (set) { /* an edited case gets a new fingerprint */
                     apply_set(&f, set);
-                    pv_frame_add_history(&f, tool.name, argc, argv);
+                    pv_tool_history(&tool, &f);
+                    if (pv_meta_get(&f.meta, PV_META_CASE_ID))
+                        pv_case_stamp(&f.meta);
                 }
                 if (pv_write(w, &f, &err) != 0)
                     pv_tool_die(&tool, &err);
