@@ -11,10 +11,11 @@
 #include "harness.h"
 #include "projection.h"
 
+/* The paper's Table 4 soil, as pvkernel's preset has it (b = 1e6 N s/m^4). */
 static pv_soil paper_soil(void)
 {
-    pv_soil s = {.lambda = 14e6, .mu = 6e6, .rho = 1816, .rho_f = 1000, .m = 2500,
-                 .alpha = 0.97, .M = 5e9, .b = 1e6, .delta = 0.05, .elastic = 0};
+    pv_soil s;
+    pv_soil_preset("paper", &s);
     return s;
 }
 
