@@ -164,25 +164,26 @@ int pv_couple_solve(const pv_embankment *E, double q, double omega, const double
 #define LK(fi) (2 * n3 + (size_t)(fi))                  /* unknown contact traction l_I */
 #define WP(j) (2 * n3 + (size_t)nI + (size_t)(j))     /* unknown plate coefficient w_j */
 #define UR (2 * n3 + (size_t)nI + (size_t)np)         /* unknown rail feet U_R; V_R is UR + 1 */
+#define AT(i, j) A[(size_t)(j) * n + (size_t)(i)]       /* column-major, LAPACK's own layout */
     for (int c = 0; c < 3; c++)
         for (int mo = 0; mo < M; mo++) {
             size_t rt = UT(c, mo), rb = UB(c, mo);
             if (c == 1 && mo == 0) { /* sin(0 y) = 0: no y mode 0 */
-                A[rt * n + rt] = 1;
-                A[rb * n + rb] = 1;
+                AT(rt, rt) = 1;
+                AT(rb, rb) = 1;
                 continue;
             }
             /* top: Nrm t_top + KT u_top = f */
             double nrm = pv_mode_norm(c, mo, a);
             for (int c2 = 0; c2 < 3; c2++) {
                 if (c2 == 1 && mo == 0) continue;
-                A[rt * n + UT(c2, mo)] += nrm * K[mo][c][c2];
-                A[rt * n + UB(c2, mo)] += nrm * K[mo][c][3 + c2];
+                AT(rt, UT(c2, mo)) += nrm * K[mo][c][c2];
+                AT(rt, UB(c2, mo)) += nrm * K[mo][c][3 + c2];
             }
-            for (int mi = 0; mi < M; mi++) A[rt * n + UT(c, mi)] += KT[UT(c, mo) * n3 + UT(c, mi)];
+            for (int mi = 0; mi < M; mi++) AT(rt, UT(c, mi)) += KT[UT(c, mo) * n3 + UT(c, mi)];
             b[rt] = f[UT(c, mo)];
             /* bottom: Nrm u_bot + C t_bot = 0, t_bot = K_bt u_top + K_bb u_bot per mode */
-            A[rb * n + rb] += nrm;
+            AT(rb, rb) += nrm;
             for (int c1 = 0; c1 < 3; c1++)
                 for (int mi = 0; mi < M; mi++) {
                     if (c1 == 1 && mi == 0) continue;
@@ -190,8 +191,8 @@ int pv_couple_solve(const pv_embankment *E, double q, double omega, const double
                     if (Cv == 0) continue;
                     for (int c2 = 0; c2 < 3; c2++) {
                         if (c2 == 1 && mi == 0) continue;
-                        A[rb * n + UT(c2, mi)] += Cv * K[mi][3 + c1][c2];
-                        A[rb * n + UB(c2, mi)] += Cv * K[mi][3 + c1][3 + c2];
+                        AT(rb, UT(c2, mi)) += Cv * K[mi][3 + c1][c2];
+                        AT(rb, UB(c2, mi)) += Cv * K[mi][3 + c1][3 + c2];
                     }
                 }
         }
@@ -211,62 +212,62 @@ int pv_couple_solve(const pv_embankment *E, double q, double omega, const double
             /* the contact traction on the top's modes, and the contact condition */
             for (int m = 0; m < M; m++) {
                 if (c == 1 && m == 0) continue;
-                A[UT(c, m) * n + LK(fi)] = -Bm[(size_t)fi * M + m];
-                A[LK(fi) * n + UT(c, m)] = Bm[(size_t)fi * M + m];
+                AT(UT(c, m), LK(fi)) = -Bm[(size_t)fi * M + m];
+                AT(LK(fi), UT(c, m)) = Bm[(size_t)fi * M + m];
             }
-            for (int fj = 0; fj < nI; fj++) A[LK(fi) * n + LK(fj)] = Ft[(size_t)fi * nI + fj];
+            for (int fj = 0; fj < nI; fj++) AT(LK(fi), LK(fj)) = Ft[(size_t)fi * nI + fj];
             if (fi < np)
-                for (int j = 0; j < np; j++) A[LK(fi) * n + WP(j)] = -Ep[fi * np + j];
+                for (int j = 0; j < np; j++) AT(LK(fi), WP(j)) = -Ep[fi * np + j];
             else if (fi == np) /* int over both strips of T_0 / sqrt(1 - s^2) = pi c */
-                A[LK(fi) * n + UR] = -M_PI * E->track.c;
+                AT(LK(fi), UR) = -M_PI * E->track.c;
             else if (fi == np + nr)
-                A[LK(fi) * n + UR + 1] = -M_PI * E->track.c;
+                AT(LK(fi), UR + 1) = -M_PI * E->track.c;
         }
         for (int i = 0; i < np; i++) { /* the plate, tested with P_2i */
-            for (int j = 0; j < np; j++) A[WP(i) * n + WP(j)] = Kp[i * np + j];
-            for (int k = 0; k < np; k++) A[WP(i) * n + LK(k)] = Ep[k * np + i];
+            for (int j = 0; j < np; j++) AT(WP(i), WP(j)) = Kp[i * np + j];
+            for (int k = 0; k < np; k++) AT(WP(i), LK(k)) = Ep[k * np + i];
             b[WP(i)] = Fp[i];
         }
         /* the rail feet: k U + (force of the feet on the top) = 0 */
-        A[UR * n + UR] = kx;
-        A[UR * n + LK(np)] = M_PI * E->track.c;
-        A[(UR + 1) * n + UR + 1] = ky;
-        A[(UR + 1) * n + LK(np + nr)] = M_PI * E->track.c;
+        AT(UR, UR) = kx;
+        AT(UR, LK(np)) = M_PI * E->track.c;
+        AT(UR + 1, UR + 1) = ky;
+        AT(UR + 1, LK(np + nr)) = M_PI * E->track.c;
     }
     /* row equilibration, then LU with a condition estimate; |re| + |im| is
      * within sqrt 2 of the modulus and needs no hypot */
     for (size_t i = 0; i < n; i++) {
         double s = 0;
-        for (size_t j = 0; j < n; j++) s = fmax(s, fabs(creal(A[i * n + j])) + fabs(cimag(A[i * n + j])));
+        for (size_t j = 0; j < n; j++) s = fmax(s, fabs(creal(AT(i, j))) + fabs(cimag(AT(i, j))));
         if (!(s > 0) || !isfinite(s)) {
             rc = pv_fail(err, PV_ERR_RUNTIME, "coupling system row %zu is %s at q=%g", i,
                          isfinite(s) ? "zero" : "not finite", q);
             goto done;
         }
         double inv = 1 / s;
-        for (size_t j = 0; j < n; j++) A[i * n + j] *= inv;
+        for (size_t j = 0; j < n; j++) AT(i, j) *= inv;
         b[i] *= inv;
     }
     /* the mortar's columns (tractions and body unknowns) equilibrated too */
     for (size_t j = 0; j < n; j++) cs[j] = 1;
     for (size_t j = 2 * n3; j < n; j++) {
         double s = 0;
-        for (size_t i = 0; i < n; i++) s = fmax(s, fabs(creal(A[i * n + j])) + fabs(cimag(A[i * n + j])));
+        for (size_t i = 0; i < n; i++) s = fmax(s, fabs(creal(AT(i, j))) + fabs(cimag(AT(i, j))));
         if (s > 0 && isfinite(s)) {
             cs[j] = 1 / s;
-            for (size_t i = 0; i < n; i++) A[i * n + j] *= cs[j];
+            for (size_t i = 0; i < n; i++) AT(i, j) *= cs[j];
         }
     }
-    double anorm = LAPACKE_zlange(LAPACK_ROW_MAJOR, '1', (lapack_int)n, (lapack_int)n, A, (lapack_int)n);
-    lapack_int info = LAPACKE_zgetrf(LAPACK_ROW_MAJOR, (lapack_int)n, (lapack_int)n, A, (lapack_int)n, ipiv);
+    double anorm = LAPACKE_zlange(LAPACK_COL_MAJOR, '1', (lapack_int)n, (lapack_int)n, A, (lapack_int)n);
+    lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, A, (lapack_int)n, ipiv);
     if (info != 0) {
         rc = pv_fail(err, PV_ERR_RUNTIME, "coupling system singular at q=%g (zgetrf info %d)", q, (int)info);
         goto done;
     }
     double rcond = 0;
-    LAPACKE_zgecon(LAPACK_ROW_MAJOR, '1', (lapack_int)n, A, (lapack_int)n, anorm, &rcond);
+    LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', (lapack_int)n, A, (lapack_int)n, anorm, &rcond);
     out->rcond = rcond;
-    LAPACKE_zgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)n, 1, A, (lapack_int)n, ipiv, b, 1);
+    LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, A, (lapack_int)n, ipiv, b, (lapack_int)n);
     for (size_t j = 2 * n3; j < n; j++) b[j] *= cs[j];
     for (size_t i = 0; i < n3; i++) {
         out->u_top[i] = b[i];
@@ -329,6 +330,7 @@ int pv_couple_solve(const pv_embankment *E, double q, double omega, const double
 #undef LK
 #undef WP
 #undef UR
+#undef AT
 done:
     free(A); free(b); free(KT); free(f); free(K); free(ipiv); free(Bm); free(cs); free(Ft); free(t0);
     return rc;
