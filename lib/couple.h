@@ -8,6 +8,7 @@
 #include <complex.h>
 
 #include "layer.h"
+#include "mortar.h"
 #include "track.h"
 
 typedef struct {
@@ -25,7 +26,7 @@ typedef struct {
     double complex w_rail;         /* the rail's vertical displacement, m per N */
     double complex top0[3];        /* the embankment top at y = 0 (ux, uy = 0, uz): the modes;
                                       mortar: ux with the tail, uz the plate's w_p(0); m per N */
-    /* PV_SLEEPER_MORTAR (else nplate = nrail = 0); see track.h for the functions */
+    /* PV_SLEEPER_MORTAR (else nplate = nrail = 0); mortar.h: pv_mortar_out, the functions */
     int nplate, nrail;                /* plate functions, rail-foot functions per direction */
     double complex wp[PV_PLATE_MAX];  /* plate deflection coefficients w_j, m per N */
     double complex lam[PV_PLATE_MAX]; /* plate contact traction l_k, Pa per N */
@@ -42,21 +43,8 @@ int pv_embankment_check(const pv_embankment *E, pv_err *err);
 int pv_couple_solve(const pv_embankment *E, double q, double omega, const double complex *C, int Mk,
                     pv_couple_out *out, pv_err *err);
 
-/* Mortar form: the layer modes m >= M that the coupled system leaves out,
- * loaded by the contact tractions alone (their horizontal response to the
- * rails and their own ground response are dropped): for modes M <= m < Mt
- * (pv_mortar_tail_modes, at least PV_MORTAR_TAIL M) and an asymptotic
- * remainder beyond,
- *   Ft[I nI + J] = sum_{m >= M} B_Im F_m[c_I][c_J] B_Jm / a_e   (nI x nI)
- *   t0[c nI + J] = sum_{m >= M} F_m[c][c_J] B_Jm / a_e          (3 x nI)
- * with F_m the top's 3x3 flexibility of layer mode m on its base support
- * (pv_tail_kind: the ground's diagonal block of mode M - 1 scaled by
- * k_{M-1} / k_m, or rigid): the tail's displacement in the contact conditions
- * and, t0, at y = 0 (pv_couple_solve uses its x row). nI = np + 2 nr
- * (pv_mortar_sizes). */
-#define PV_MORTAR_TAIL 16
-#define PV_MORTAR_TAIL_MAX 4096 /* tail modes of the mortar form at most */
-int pv_mortar_tail_modes(const pv_embankment *E);
+/* The mortar form's tail (mortar.h, pv_mortar_tail_at) for the embankment E
+ * (its layer, track, a_e and M): Ft (nI x nI) and t0 (3 x nI). */
 int pv_mortar_tail(const pv_embankment *E, double q, double omega, const double complex *C, int Mk,
                    double complex *Ft, double complex *t0, pv_err *err);
 

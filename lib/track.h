@@ -23,15 +23,18 @@ typedef enum {
 } pv_sleeper_form;
 
 /* Mortar form: the layer modes beyond the M solved for, as seen by the
- * contact traction (couple.h, pv_mortar_tail). */
+ * contact traction (mortar.h, pv_mortar_tail_at). */
 typedef enum {
     PV_TAIL_GROUND = 0, /* layer modes on the ground's last diagonal block, scaled like 1/k */
     PV_TAIL_NONE = 1,   /* none: the plain truncation, error ~ 1/M */
     PV_TAIL_RIGID = 2   /* layer modes on a rigid base */
 } pv_tail_kind;
 
-/* Most plate functions (and as many plate multipliers) of the mortar form. */
+/* Most plate functions (and as many plate multipliers) and most multipliers
+ * per rail foot and direction of the mortar form (plate_n, rail_n below;
+ * the form itself: mortar.h). */
 #define PV_PLATE_MAX 16
+#define PV_RAIL_MAX 8
 
 typedef struct {
     pv_track_kind kind;
@@ -71,66 +74,13 @@ double pv_interval_c(int m, double a, double lo, double hi); /* int cos(p_m y) d
  * modes, y modes, z modes) so that int t_top psi_m' dy = f_m' - (KT u_top)_m',
  * and the load vector f for a unit axle load (1 N, shared by the two rails).
  * PV_SLEEPER_MORTAR: KT = 0, f = 0: the track acts on the top through the
- * contact tractions of the plate and the rail feet instead (below). */
+ * contact tractions of the plate and the rail feet instead (mortar.h). */
 void pv_track_operator(const pv_track *t, double a, int M, double q, double omega,
                        double complex *KT, double complex *f);
 
 /* The rail's vertical displacement: the mean of w_top over the rail strip,
  * as weights on the z modes (length M). Not for PV_SLEEPER_MORTAR, whose rail
- * rests on the plate: pv_plate_rail_weights. */
+ * rests on the plate: pv_plate_rail_weights (mortar.h). */
 void pv_track_rail_weights(const pv_track *t, double a, int M, double *w);
-
-/* The mortar form (docs/THEORY.md section 6.4). Three bodies with
- * their own unknowns, each tied to the embankment top by a contact traction
- * with the inverse-square-root edge singularity of a rigid punch:
- *   the sleeper plate, |y| < b_s, s = y / b_s:
- *     deflection  w_p(y) = sum_j w_j P_2j(s)                  (Legendre, j < np)
- *     traction    l_z(y) = sum_k l_k T_2k(s) / sqrt(1 - s^2)   (Chebyshev, k < np)
- *   the rail feet, rigid across the strips |y - b_R| < c/2, s = (y - b_R) / (c/2):
- *     x: the rails move by U_R, traction l_x(y) = sum_k x_k T_k(s) / sqrt(1 - s^2),
- *        mirrored even onto the other strip;
- *     y: the right rail moves by V_R, the left by -V_R, traction l_y likewise,
- *        mirrored odd (k < nr for both).
- * The rails' vertical terms (bending, mass, the wheel loads) act on the plate
- * over the strips as in the other forms. Equations, with B the projections
- * of the contact functions on the modes of their component (pv_mortar_modes):
- *   embankment top, mode m of component c:  int t_top,c psi_m dy = sum_I B_Im l_I
- *   contact, I:   sum_m B_Im u_top,m + (tail)_I - (E u_body)_I = 0
- *                 (int (u_top - u_body) phi_I dy = 0 over the body's contact; the
- *                 tail, the modes m >= M, in couple.h: pv_mortar_tail)
- *   plate, test P_2i:  sum_j Kp_ij w_j + sum_k E_ki l_k = F_i
- *   rails:  k_x U_R + pi c x_0 = 0,  k_y V_R + pi c y_0 = 0  (k from pv_rail_feet)
- * with E_kj = int T_2k P_2j / sqrt(1 - s^2) dy (pv_mortar_plate) for the
- * plate and int_{both strips} phi_I dy = pi c delta_k0 for the rail feet. */
-#define PV_RAIL_MAX 8
-
-/* Plate functions np and rail-foot functions nr per direction used with M
- * modes over a (t->plate_n, t->rail_n if set). Returns np + 2 nr, the
- * number of contact functions, ordered plate (z), rail x, rail y. */
-int pv_mortar_sizes(const pv_track *t, double a, int M, int *np, int *nr);
-/* Component (0 x, 1 y, 2 z) of contact function fi. */
-static inline int pv_mortar_comp(int fi, int np, int nr)
-{
-    return fi < np ? 2 : fi < np + nr ? 0 : 1;
-}
-/* B[I M + m] = int phi_I(y) psi_m(y) dy for m < M, psi the modes of phi_I's
- * component: pi b_s (-1)^k J_2k(p_m b_s) for the plate, c Re/Im of
- * pi i^k J_k(p_m c/2) e^{i p_m b_R} for the rail feet (x on cos, y on sin). */
-void pv_mortar_modes(const pv_track *t, double a, int M, int np, int nr, double *B);
-/* The same for one mode m >= 0 (B[I], all np + 2 nr functions). */
-void pv_mortar_mode(const pv_track *t, double a, int m, int np, int nr, double *B);
-/* E[k np + j] = int_{-b_s}^{b_s} T_2k(s) P_2j(s) / sqrt(1 - s^2) dy (zero for k > j). */
-void pv_mortar_plate(const pv_track *t, int np, double *E);
-/* Kp[i np + j] = int (D w'' v'' - omega^2 J1 w v) dy over the plate plus the rails'
- * (E_R I_yR q^4 - rho_R A_R omega^2)/c int w v over the strips, and F the rails'
- * unit axle load (half on each strip) tested with P_2i. */
-void pv_plate_operator(const pv_track *t, int np, double q, double omega, double complex *Kp, double *F);
-/* The two rails' dynamic stiffness as rigid feet: kx = 2 (E_R A_R q^2 - rho_R A_R omega^2),
- * ky = 2 (E_R I_zR q^4 - rho_R A_R omega^2), N/m^2 (force per length per displacement). */
-void pv_rail_feet(const pv_track *t, double q, double omega, double complex *kx, double complex *ky);
-/* The rail's vertical displacement, the mean of w_p over its strip: weights on w_j. */
-void pv_plate_rail_weights(const pv_track *t, int np, double *w);
-/* P_2j(y / b_s), j < np: the plate functions at y (|y| <= b_s). */
-void pv_plate_functions(const pv_track *t, int np, double y, double *P);
 
 #endif
