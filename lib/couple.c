@@ -53,18 +53,23 @@ int pv_couple_solve(const pv_embankment *E, double q, double omega, const double
     /* unknowns: u_top, u_bot; mortar: its block (contact tractions, plate, rails U_R, V_R) */
     const size_t nx = mortar ? pv_mortar_unknowns(mt) : 0, n = 2 * n3 + nx;
     double complex *A = calloc(n * n, sizeof *A), *b = calloc(n, sizeof *b);
-    double complex *KT = malloc(n3 * n3 * sizeof *KT), *f = malloc(n3 * sizeof *f);
+    pv_track_tab tt;
+    if (pv_track_tab_init(&tt, &E->track, a, M, err)) {
+        pv_mortar_free(mt);
+        return -1;
+    }
     double complex (*K)[6][6] = malloc((size_t)M * sizeof *K);
     lapack_int *ipiv = malloc(n * sizeof *ipiv);
     double *cs = malloc(n * sizeof *cs);
-    if (!A || !b || !KT || !f || !K || !ipiv || !cs) {
-        free(A); free(b); free(KT); free(f); free(K); free(ipiv); free(cs); pv_mortar_free(mt);
+    if (!A || !b || !K || !ipiv || !cs) {
+        free(A); free(b); free(K); free(ipiv); free(cs); pv_mortar_free(mt); pv_track_tab_free(&tt);
         return pv_fail(err, PV_ERR_RUNTIME, "out of memory in the coupling solve (M=%d)", M);
     }
     int rc = 0;
     for (int m = 0; m < M && !rc; m++) rc = pv_layer_stiffness(&E->layer, q, m * M_PI / a, omega, K[m], err);
     if (rc) goto done;
-    pv_track_operator(&E->track, a, M, q, omega, KT, f);
+    pv_track_k tk;
+    pv_track_k_at(&E->track, q, omega, &tk);
 #define UT(c, m) ((size_t)(c) * M + (m))              /* unknown u_top */
 #define UB(c, m) (n3 + (size_t)(c) * M + (m))         /* unknown u_bot */
 #define CK(c, m) ((size_t)(c) * Mk + (m))             /* kernel compliance index */
@@ -84,8 +89,9 @@ int pv_couple_solve(const pv_embankment *E, double q, double omega, const double
                 AT(rt, UT(c2, mo)) += nrm * K[mo][c][c2];
                 AT(rt, UB(c2, mo)) += nrm * K[mo][c][3 + c2];
             }
-            for (int mi = 0; mi < M; mi++) AT(rt, UT(c, mi)) += KT[UT(c, mo) * n3 + UT(c, mi)];
-            b[rt] = f[UT(c, mo)];
+            if (tt.geo) /* KT is zero for track=none, strip and the mortar */
+                for (int mi = 0; mi < M; mi++) AT(rt, UT(c, mi)) += pv_track_kt(&tk, &tt, c, mo, mi);
+            b[rt] = tt.f[UT(c, mo)];
             /* bottom: Nrm u_bot + C t_bot = 0, t_bot = K_bt u_top + K_bb u_bot per mode */
             AT(rb, rb) += nrm;
             for (int c1 = 0; c1 < 3; c1++)
@@ -167,9 +173,7 @@ int pv_couple_solve(const pv_embankment *E, double q, double omega, const double
         pv_mortar_extract(mt, b + 2 * n3, out->top0, &mout);
         copy_mortar_out(out, &mout);
     } else {
-        double *wr = cs; /* M <= n weights; cs is not needed any more */
-        pv_track_rail_weights(&E->track, a, M, wr);
-        for (int m = 0; m < M; m++) out->w_rail += wr[m] * b[UT(2, m)];
+        for (int m = 0; m < M; m++) out->w_rail += tt.wr[m] * b[UT(2, m)];
     }
     for (size_t i = 0; i < n; i++)
         if (!isfinite(creal(b[i])) || !isfinite(cimag(b[i]))) {
@@ -181,6 +185,6 @@ int pv_couple_solve(const pv_embankment *E, double q, double omega, const double
 #undef CK
 #undef AT
 done:
-    free(A); free(b); free(KT); free(f); free(K); free(ipiv); free(cs); pv_mortar_free(mt);
+    free(A); free(b); free(K); free(ipiv); free(cs); pv_mortar_free(mt); pv_track_tab_free(&tt);
     return rc;
 }

@@ -162,23 +162,23 @@ static void plate_tab_init(const pv_track *t, int n, plate_tab *T)
 static void plate_kp(const pv_track *t, const plate_tab *T, double q, double omega, double complex *Kp)
 {
     const int n = T->n;
-    double b = t->b_s, w2 = omega * omega, q2 = q * q;
-    double J1 = t->rho_S * t->h_s, Dy = t->E_Sk * t->h_s * t->h_s * t->h_s / 12.0;
-    double KzR = (-t->rho_R * t->A_R * w2 + t->E_R * t->I_yR * q2 * q2) / t->c;
+    const double b = t->b_s;
+    pv_track_k k; /* the rails' K_zR and the plate's D, J1 */
+    pv_track_k_at(t, q, omega, &k);
     memset(Kp, 0, (size_t)n * n * sizeof *Kp);
     /* plate: D / b^3 int P'' P'' ds - w^2 J1 b int P P ds over [-1, 1] */
     for (int g = 0; g < T->ng; g++) {
         const double *P = T->P[g], *P2 = T->P2[g];
         for (int i = 0; i < n; i++)
             for (int j = 0; j < n; j++)
-                Kp[i * n + j] += T->wg[g] * (Dy / (b * b * b) * P2[i] * P2[j] - w2 * J1 * b * P[i] * P[j]);
+                Kp[i * n + j] += T->wg[g] * (k.Dy / (b * b * b) * P2[i] * P2[j] - k.w2 * k.J1 * b * P[i] * P[j]);
     }
     /* the rails on their strips */
     for (int g = 0; g < T->ng; g++) {
         const double *P = T->Ps[g];
         double wy = T->wy[g];
         for (int i = 0; i < n; i++)
-            for (int j = 0; j < n; j++) Kp[i * n + j] += KzR * wy * P[i] * P[j];
+            for (int j = 0; j < n; j++) Kp[i * n + j] += k.KzR * wy * P[i] * P[j];
     }
 }
 

@@ -1,6 +1,7 @@
 #include "track.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 void pv_track_paper(pv_track *t)
@@ -96,43 +97,69 @@ double pv_strip_ss(int m, int n, double a, double centre, double width)
     return 2 * ss(m * M_PI / a, n * M_PI / a, centre - width / 2, centre + width / 2);
 }
 
+void pv_track_k_at(const pv_track *t, double q, double omega, pv_track_k *k)
+{
+    double w2 = omega * omega, q2 = q * q;
+    k->w2 = w2;
+    k->KzR = (-t->rho_R * t->A_R * w2 + t->E_R * t->I_yR * q2 * q2) / t->c;
+    k->KyR = (-t->rho_R * t->A_R * w2 + t->E_R * t->I_zR * q2 * q2) / t->c;
+    k->KxR = (-t->rho_R * t->A_R * w2 + t->E_R * t->A_R * q2) / t->c;
+    /* sleeper plate: mass J1 = rho_S h per area, bending stiffness across the track */
+    k->J1 = t->rho_S * t->h_s;
+    k->Dy = t->E_Sk * t->h_s * t->h_s * t->h_s / 12.0;
+}
+
+/* Whether KT is not zero: rails and sleepers on the modes (weak, literal). */
+static int has_operator(const pv_track *t)
+{
+    return t->kind == PV_TRACK_FULL && t->sleeper != PV_SLEEPER_MORTAR;
+}
+
+/* The load for a unit axle load (1 N) on z mode m. */
+static double load_z(const pv_track *t, double a, int m)
+{
+    /* unit axle load spread over |y| < strip_b: traction 1 / (2 b) */
+    if (t->kind == PV_TRACK_STRIP) return pv_interval_c(m, a, -t->strip_b, t->strip_b) / (2 * t->strip_b);
+    if (t->kind == PV_TRACK_FULL && t->sleeper == PV_SLEEPER_MORTAR) return 0; /* through the contact tractions */
+    /* each rail strip carries the wheel load, half the axle load: traction 1 / (2 c) */
+    return 2 * pv_interval_c(m, a, t->b_R - t->c / 2, t->b_R + t->c / 2) / (2 * t->c);
+}
+
+/* The q-independent factors of KT for the mode pair (mo, mi): the rails'
+ * strips (62), (63), the sleeper (64) and the plate's curvature product. */
+static void geo_entry(const pv_track *t, double a, int mo, int mi, double g[4])
+{
+    double Dy = t->E_Sk * t->h_s * t->h_s * t->h_s / 12.0;
+    double pi_ = mi * M_PI / a, po = mo * M_PI / a;
+    g[0] = pv_strip_cc(mi, mo, a, t->b_R, t->c);
+    g[1] = pv_strip_ss(mi, mo, a, t->b_R, t->c);
+    g[2] = pv_interval_cc(mi, mo, a, -t->b_s, t->b_s);
+    g[3] = t->sleeper == PV_SLEEPER_WEAK ? Dy * pi_ * pi_ * po * po : Dy * pi_ * pi_ * pi_ * pi_;
+}
+
+/* Rails smeared over their strips (the paper's (61)) and the sleeper plate. */
+static double kt_entry(const pv_track_k *k, const double g[4], int c, int mo, int mi)
+{
+    if (c == 0) return k->KxR * g[0];
+    if (c == 1) return mo > 0 && mi > 0 ? k->KyR * g[1] : 0;
+    return k->KzR * g[0] + (-k->J1 * k->w2 + g[3]) * g[2];
+}
+
 void pv_track_operator(const pv_track *t, double a, int M, double q, double omega,
                        double complex *KT, double complex *f)
 {
     size_t N = 3 * (size_t)M;
     memset(KT, 0, N * N * sizeof *KT);
     memset(f, 0, N * sizeof *f);
-    double w2 = omega * omega, q2 = q * q;
-    if (t->kind == PV_TRACK_STRIP) {
-        /* unit axle load spread over |y| < strip_b: traction 1 / (2 b) */
-        for (int m = 0; m < M; m++)
-            f[2 * M + m] = pv_interval_c(m, a, -t->strip_b, t->strip_b) / (2 * t->strip_b);
-        return;
-    }
-    /* each rail strip carries the wheel load, half the axle load: traction 1 / (2 c) */
-    for (int m = 0; m < M; m++)
-        f[2 * M + m] = 2 * pv_interval_c(m, a, t->b_R - t->c / 2, t->b_R + t->c / 2) / (2 * t->c);
-    if (t->kind == PV_TRACK_NONE) return;
-    if (t->sleeper == PV_SLEEPER_MORTAR) { /* the track acts through its contact tractions */
-        memset(f, 0, N * sizeof *f);
-        return;
-    }
-    /* rails smeared over their strips (the paper's (61)) */
-    double KzR = (-t->rho_R * t->A_R * w2 + t->E_R * t->I_yR * q2 * q2) / t->c;
-    double KyR = (-t->rho_R * t->A_R * w2 + t->E_R * t->I_zR * q2 * q2) / t->c;
-    double KxR = (-t->rho_R * t->A_R * w2 + t->E_R * t->A_R * q2) / t->c;
-    /* sleeper plate: mass J1 = rho_S h per area, bending stiffness across the track */
-    double J1 = t->rho_S * t->h_s, Dy = t->E_Sk * t->h_s * t->h_s * t->h_s / 12.0;
+    for (int m = 0; m < M; m++) f[2 * M + m] = load_z(t, a, m);
+    if (!has_operator(t)) return;
+    pv_track_k k;
+    pv_track_k_at(t, q, omega, &k);
     for (int mo = 0; mo < M; mo++)
         for (int mi = 0; mi < M; mi++) {
-            double G = pv_strip_cc(mi, mo, a, t->b_R, t->c);
-            double Om = pv_strip_ss(mi, mo, a, t->b_R, t->c);
-            double Dl = pv_interval_cc(mi, mo, a, -t->b_s, t->b_s);
-            double pi_ = mi * M_PI / a, po = mo * M_PI / a;
-            double bend = t->sleeper == PV_SLEEPER_WEAK ? Dy * pi_ * pi_ * po * po : Dy * pi_ * pi_ * pi_ * pi_;
-            KT[(size_t)(0 * M + mo) * N + 0 * M + mi] = KxR * G;
-            if (mo > 0 && mi > 0) KT[(size_t)(1 * M + mo) * N + 1 * M + mi] = KyR * Om;
-            KT[(size_t)(2 * M + mo) * N + 2 * M + mi] = KzR * G + (-J1 * w2 + bend) * Dl;
+            double g[4];
+            geo_entry(t, a, mo, mi, g);
+            for (int c = 0; c < 3; c++) KT[(size_t)(c * M + mo) * N + c * M + mi] = kt_entry(&k, g, c, mo, mi);
         }
 }
 
@@ -141,4 +168,36 @@ void pv_track_rail_weights(const pv_track *t, double a, int M, double *w)
     double c = t->kind == PV_TRACK_STRIP ? 2 * t->strip_b : t->c;
     double ctr = t->kind == PV_TRACK_STRIP ? 0.0 : t->b_R;
     for (int m = 0; m < M; m++) w[m] = pv_interval_c(m, a, ctr - c / 2, ctr + c / 2) / c;
+}
+
+int pv_track_tab_init(pv_track_tab *T, const pv_track *t, double a, int M, pv_err *err)
+{
+    memset(T, 0, sizeof *T);
+    T->M = M;
+    T->f = malloc(3 * (size_t)M * sizeof *T->f);
+    T->wr = malloc((size_t)M * sizeof *T->wr);
+    if (T->f && T->wr && has_operator(t)) T->geo = malloc(4 * (size_t)M * M * sizeof *T->geo);
+    if (!T->f || !T->wr || (has_operator(t) && !T->geo)) {
+        pv_track_tab_free(T);
+        return pv_fail(err, PV_ERR_RUNTIME, "out of memory for the track operator (M=%d)", M);
+    }
+    for (int i = 0; i < 3 * M; i++) T->f[i] = i < 2 * M ? 0 : load_z(t, a, i - 2 * M);
+    pv_track_rail_weights(t, a, M, T->wr);
+    if (T->geo)
+        for (int mo = 0; mo < M; mo++)
+            for (int mi = 0; mi < M; mi++) geo_entry(t, a, mo, mi, T->geo + ((size_t)mo * M + mi) * 4);
+    return 0;
+}
+
+void pv_track_tab_free(pv_track_tab *T)
+{
+    free(T->f);
+    free(T->wr);
+    free(T->geo);
+    memset(T, 0, sizeof *T);
+}
+
+double complex pv_track_kt(const pv_track_k *k, const pv_track_tab *T, int c, int mo, int mi)
+{
+    return kt_entry(k, T->geo + ((size_t)mo * T->M + mi) * 4, c, mo, mi);
 }

@@ -70,6 +70,15 @@ double pv_strip_ss(int m, int n, double a, double centre, double width);
 double pv_interval_cc(int m, int n, double a, double lo, double hi);
 double pv_interval_c(int m, double a, double lo, double hi); /* int cos(p_m y) dy */
 
+/* The rails' (61) per unit strip width and the sleeper plate's constants at
+ * (q, omega): shared by the track operator below and the mortar's plate. */
+typedef struct {
+    double w2;            /* omega^2 */
+    double KxR, KyR, KzR; /* (61) */
+    double J1, Dy;        /* the plate's mass rho_S h_s per area, its stiffness E_Sk h_s^3 / 12 */
+} pv_track_k;
+void pv_track_k_at(const pv_track *t, double q, double omega, pv_track_k *k);
+
 /* Projected track operator KT (3M x 3M, same ordering as the compliance: x
  * modes, y modes, z modes) so that int t_top psi_m' dy = f_m' - (KT u_top)_m',
  * and the load vector f for a unit axle load (1 N, shared by the two rails).
@@ -82,5 +91,23 @@ void pv_track_operator(const pv_track *t, double a, int M, double q, double omeg
  * as weights on the z modes (length M). Not for PV_SLEEPER_MORTAR, whose rail
  * rests on the plate: pv_plate_rail_weights (mortar.h). */
 void pv_track_rail_weights(const pv_track *t, double a, int M, double *w);
+
+/* What pv_track_operator and pv_track_rail_weights compute that does not
+ * depend on q, tabulated once for M modes: the load f (3M), the rail's
+ * weights (M) and, where KT is not zero (track=full, sleeper weak or
+ * literal), the strip and sleeper integrals (62)-(64) and the plate's
+ * curvature products per mode pair. pv_track_kt gives KT's entries from
+ * them, bit for bit those of pv_track_operator. */
+typedef struct {
+    int M;
+    double *f;   /* f[c M + m] */
+    double *wr;  /* wr[m] */
+    double *geo; /* [(mo M + mi) 4 + 0..3]: Gamma, Omega, Delta, curvature; NULL when KT = 0 */
+} pv_track_tab;
+int pv_track_tab_init(pv_track_tab *T, const pv_track *t, double a, int M, pv_err *err);
+void pv_track_tab_free(pv_track_tab *T);
+/* KT[c M + mo][c M + mi] (the operator's blocks are diagonal in the
+ * component) at the coefficients k; T->geo must be set. */
+double complex pv_track_kt(const pv_track_k *k, const pv_track_tab *T, int c, int mo, int mi);
 
 #endif
