@@ -1,9 +1,45 @@
+/* The coupled system of the embankment's modes (couple.h): its unknowns,
+ * the layer's top and base rows on the ground's compliance, the row and
+ * column equilibration, the LU solve and the outputs. One job: the system.
+ * The track's operators come from lib/track.c (rails and sleepers on the
+ * modes, the weak and literal forms) and the mortar form's whole block,
+ * rows, columns, tail and outputs, from lib/mortar.c through pv_mortar, so
+ * that a walk through a solve stays in this file but for those two calls.
+ *
+ * A pv_couple_plan is built once per stream, like an FFTW plan: the sizes,
+ * every buffer and every table that does not depend on q (the track's
+ * integrals and loads, the mortar's projections and quadratures). A solve
+ * for one q and case is then four steps, assemble, equilibrate, factor (LU,
+ * condition estimate and back substitution, each LAPACK return checked) and
+ * extract; a failing step says which, and at which q. The matrix is held
+ * column-major, LAPACK's own layout, so that LAPACKE copies nothing. */
 #include "couple.h"
 
 #include <lapacke.h>
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+struct pv_couple_plan {
+    pv_embankment E;
+    int Mk;
+    size_t n3, n;                  /* 3M; the system's size: 2 n3, and the mortar's block */
+    pv_track_tab tt;               /* the track's load, rail weights, weak/literal operator */
+    pv_mortar *mortar;             /* the mortar's block; NULL for the other forms */
+    double complex *A, *b;         /* the system (column-major, n x n); b: load, then solution */
+    double complex (*K)[6][6];     /* the layer's modal stiffness, mode m < M */
+    double complex *work;          /* zgecon: 2n */
+    double *rs, *cs, *rwork;       /* row scales, column scales (n each); zgecon: 2n */
+    lapack_int *ipiv;
+};
+
+/* Indices, with M, Mk, n3 and n of the plan in scope. */
+#define UT(c, m) ((size_t)(c) * M + (m))          /* unknown u_top; also the top equation */
+#define UB(c, m) (n3 + (size_t)(c) * M + (m))     /* unknown u_bot; also the base equation */
+#define CK(c, m) ((size_t)(c) * Mk + (m))         /* the kernel's compliance index */
+#define AT(i, j) A[(size_t)(j) * n + (size_t)(i)] /* the system, column-major */
 
 int pv_embankment_check(const pv_embankment *E, pv_err *err)
 {
@@ -16,6 +52,7 @@ int pv_embankment_check(const pv_embankment *E, pv_err *err)
     return 0;
 }
 
+/* The embankment's entry to the mortar tail (mortar.h), for the tests. */
 int pv_mortar_tail(const pv_embankment *E, double q, double omega, const double complex *C, int Mk,
                    double complex *Ft, double complex *t0, pv_err *err)
 {
@@ -24,6 +61,204 @@ int pv_mortar_tail(const pv_embankment *E, double q, double omega, const double 
     int rc = pv_mortar_tail_at(mo, q, omega, C, Mk, Ft, t0, err);
     pv_mortar_free(mo);
     return rc;
+}
+
+/* A failed step of a solve: "coupling at q=Q, STEP: what". */
+#if defined(__GNUC__)
+__attribute__((format(printf, 4, 5)))
+#endif
+static int step_fail(pv_err *err, const char *step, double q, const char *fmt, ...)
+{
+    char what[400];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    return pv_fail(err, PV_ERR_RUNTIME, "coupling at q=%g, %s: %s", q, step, what);
+}
+
+int pv_couple_lapack_check(int info, const char *routine, const char *step, double q, pv_err *err)
+{
+    if (info == 0) return 0;
+    if (info < 0) return step_fail(err, step, q, "%s info %d: argument %d had an illegal value", routine, info, -info);
+    if (strcmp(routine, "zgetrf") == 0)
+        return step_fail(err, step, q, "%s info %d: U(%d,%d) is exactly zero, the system is singular", routine, info,
+                         info, info);
+    return step_fail(err, step, q, "%s info %d", routine, info);
+}
+
+void pv_couple_plan_free(pv_couple_plan *p)
+{
+    if (!p) return;
+    pv_track_tab_free(&p->tt);
+    pv_mortar_free(p->mortar);
+    free(p->A);
+    free(p->b);
+    free(p->K);
+    free(p->work);
+    free(p->rs);
+    free(p->cs);
+    free(p->rwork);
+    free(p->ipiv);
+    free(p);
+}
+
+static int plan_alloc(pv_couple_plan *p)
+{
+    const size_t n = p->n;
+    p->A = malloc(n * n * sizeof *p->A);
+    p->b = malloc(n * sizeof *p->b);
+    p->K = malloc((size_t)p->E.M * sizeof *p->K);
+    p->work = malloc(2 * n * sizeof *p->work);
+    p->rs = malloc(n * sizeof *p->rs);
+    p->cs = malloc(n * sizeof *p->cs);
+    p->rwork = malloc(2 * n * sizeof *p->rwork);
+    p->ipiv = malloc(n * sizeof *p->ipiv);
+    return p->A && p->b && p->K && p->work && p->rs && p->cs && p->rwork && p->ipiv ? 0 : -1;
+}
+
+pv_couple_plan *pv_couple_plan_new(const pv_embankment *E, int Mk, pv_err *err)
+{
+    if (pv_embankment_check(E, err)) return NULL;
+    if (Mk < E->M) {
+        pv_fail(err, PV_ERR_USAGE, "modes=%d exceeds the kernel's %d modes", E->M, Mk);
+        return NULL;
+    }
+    pv_couple_plan *p = calloc(1, sizeof *p);
+    if (!p) goto oom;
+    p->E = *E;
+    p->Mk = Mk;
+    p->n3 = 3 * (size_t)E->M;
+    if (pv_track_tab_init(&p->tt, &E->track, E->a, E->M, err)) goto fail;
+    if (E->track.kind == PV_TRACK_FULL && E->track.sleeper == PV_SLEEPER_MORTAR &&
+        !(p->mortar = pv_mortar_new(&E->layer, &E->track, E->a, E->M, err)))
+        goto fail;
+    /* unknowns: u_top, u_bot; mortar: its block (contact tractions, plate, rails U_R, V_R) */
+    p->n = 2 * p->n3 + (p->mortar ? pv_mortar_unknowns(p->mortar) : 0);
+    if (plan_alloc(p)) goto oom;
+    return p;
+oom:
+    pv_fail(err, PV_ERR_RUNTIME, "out of memory for the coupling solve (M=%d)", E->M);
+fail:
+    pv_couple_plan_free(p);
+    return NULL;
+}
+
+/* Top equation of mode mo, component c: Nrm t_top + KT u_top = f. */
+static void top_row(pv_couple_plan *p, const pv_track_k *tk, int c, int mo)
+{
+    const int M = p->E.M;
+    const size_t n3 = p->n3, n = p->n, rt = UT(c, mo);
+    double complex *A = p->A, (*K)[6][6] = p->K;
+    double nrm = pv_mode_norm(c, mo, p->E.a);
+    for (int c2 = 0; c2 < 3; c2++) {
+        if (c2 == 1 && mo == 0) continue;
+        AT(rt, UT(c2, mo)) += nrm * K[mo][c][c2];
+        AT(rt, UB(c2, mo)) += nrm * K[mo][c][3 + c2];
+    }
+    if (p->tt.geo) /* KT is zero for track=none, strip and the mortar */
+        for (int mi = 0; mi < M; mi++) AT(rt, UT(c, mi)) += pv_track_kt(tk, &p->tt, c, mo, mi);
+    p->b[rt] = p->tt.f[UT(c, mo)];
+}
+
+/* Base equation of mode mo, component c: Nrm u_bot + C t_bot = 0, t_bot = K_bt u_top + K_bb u_bot per mode. */
+static void base_row(pv_couple_plan *p, const double complex *C, int c, int mo)
+{
+    const int M = p->E.M, Mk = p->Mk;
+    const size_t n3 = p->n3, n = p->n, Nk = 3 * (size_t)Mk, rb = UB(c, mo);
+    double complex *A = p->A, (*K)[6][6] = p->K;
+    AT(rb, rb) += pv_mode_norm(c, mo, p->E.a);
+    for (int c1 = 0; c1 < 3; c1++)
+        for (int mi = 0; mi < M; mi++) {
+            if (c1 == 1 && mi == 0) continue;
+            double complex Cv = C[CK(c, mo) * Nk + CK(c1, mi)];
+            if (Cv == 0) continue;
+            for (int c2 = 0; c2 < 3; c2++) {
+                if (c2 == 1 && mi == 0) continue;
+                AT(rb, UT(c2, mi)) += Cv * K[mi][3 + c1][c2];
+                AT(rb, UB(c2, mi)) += Cv * K[mi][3 + c1][3 + c2];
+            }
+        }
+}
+
+/* Step 1: the layer's stiffness per mode and every entry of the system and
+ * its right-hand side. zgetrf left its factors in A, so what is not set
+ * outright is zeroed first: the modes' block here (its entries accumulate),
+ * the mortar's rows and columns by pv_mortar_assemble. */
+static int assemble(pv_couple_plan *p, double q, double omega, const double complex *C, pv_err *err)
+{
+    const int M = p->E.M;
+    const size_t n3 = p->n3, n = p->n, off = 2 * n3;
+    double complex *A = p->A;
+    for (int m = 0; m < M; m++)
+        if (pv_layer_stiffness(&p->E.layer, q, m * M_PI / p->E.a, omega, p->K[m], err)) return -1;
+    for (size_t j = 0; j < off; j++) memset(&AT(0, j), 0, off * sizeof *A);
+    memset(p->b, 0, off * sizeof *p->b);
+    pv_track_k tk;
+    pv_track_k_at(&p->E.track, q, omega, &tk);
+    for (int c = 0; c < 3; c++)
+        for (int mo = 0; mo < M; mo++) {
+            if (c == 1 && mo == 0) { /* sin(0 y) = 0: no y mode 0 */
+                AT(UT(c, mo), UT(c, mo)) = 1;
+                AT(UB(c, mo), UB(c, mo)) = 1;
+                continue;
+            }
+            top_row(p, &tk, c, mo);
+            base_row(p, C, c, mo);
+        }
+    if (p->mortar && pv_mortar_assemble(p->mortar, q, omega, C, p->Mk, A, n, off, p->b, err)) return -1;
+    return 0;
+}
+
+/* Step 2: rows scaled to max norm 1 (|re| + |im|, within sqrt 2 of the
+ * modulus, needs no hypot), then the mortar's columns (tractions and body
+ * unknowns) likewise. A zero or non-finite row is an error (a NaN entry
+ * too: the row maxima keep it). */
+static int equilibrate(pv_couple_plan *p, double q, pv_err *err)
+{
+    const size_t n = p->n, off = 2 * p->n3;
+    double complex *A = p->A;
+    double *rs = p->rs;
+    for (size_t i = 0; i < n; i++) rs[i] = 0;
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++) {
+            double v = fabs(creal(AT(i, j))) + fabs(cimag(AT(i, j)));
+            if (!isnan(rs[i]) && !(v <= rs[i])) rs[i] = v;
+        }
+    for (size_t i = 0; i < n; i++) {
+        if (!(rs[i] > 0) || !isfinite(rs[i]))
+            return step_fail(err, "equilibrate", q, "system row %zu is %s", i, rs[i] == 0 ? "zero" : "not finite");
+        rs[i] = 1 / rs[i];
+        p->b[i] *= rs[i];
+    }
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++) AT(i, j) *= rs[i];
+    for (size_t j = off; j < n; j++) {
+        double s = 0;
+        for (size_t i = 0; i < n; i++) s = fmax(s, fabs(creal(AT(i, j))) + fabs(cimag(AT(i, j))));
+        p->cs[j] = 1;
+        if (s > 0 && isfinite(s)) {
+            p->cs[j] = 1 / s;
+            for (size_t i = 0; i < n; i++) AT(i, j) *= p->cs[j];
+        }
+    }
+    return 0;
+}
+
+/* Step 3: LU with partial pivoting, the condition estimate of the
+ * equilibrated system, the solution; then the mortar's unknowns unscaled. */
+static int factor_solve(pv_couple_plan *p, double q, double *rcond, pv_err *err)
+{
+    const lapack_int n = (lapack_int)p->n;
+    double anorm = LAPACKE_zlange_work(LAPACK_COL_MAJOR, '1', n, n, p->A, n, p->rwork);
+    lapack_int info = LAPACKE_zgetrf_work(LAPACK_COL_MAJOR, n, n, p->A, n, p->ipiv);
+    if (pv_couple_lapack_check((int)info, "zgetrf", "factor", q, err)) return -1;
+    info = LAPACKE_zgecon_work(LAPACK_COL_MAJOR, '1', n, p->A, n, anorm, rcond, p->work, p->rwork);
+    if (pv_couple_lapack_check((int)info, "zgecon", "condition estimate", q, err)) return -1;
+    info = LAPACKE_zgetrs_work(LAPACK_COL_MAJOR, 'N', n, 1, p->A, n, p->ipiv, p->b, n);
+    if (pv_couple_lapack_check((int)info, "zgetrs", "solve", q, err)) return -1;
+    for (size_t j = 2 * p->n3; j < p->n; j++) p->b[j] *= p->cs[j];
+    return 0;
 }
 
 /* The mortar's outputs into the coupling's (whose field names the callers use). */
@@ -40,114 +275,15 @@ static void copy_mortar_out(pv_couple_out *out, const pv_mortar_out *m)
     out->rail_y = m->rail_y;
 }
 
-int pv_couple_solve(const pv_embankment *E, double q, double omega, const double complex *C, int Mk,
-                    pv_couple_out *out, pv_err *err)
+/* Step 4: the outputs from the solution. */
+static int extract(const pv_couple_plan *p, double q, pv_couple_out *out, pv_err *err)
 {
-    const int M = E->M;
-    const int mortar = E->track.kind == PV_TRACK_FULL && E->track.sleeper == PV_SLEEPER_MORTAR;
-    const size_t n3 = 3 * (size_t)M, Nk = 3 * (size_t)Mk;
-    const double a = E->a;
-    if (Mk < M) return pv_fail(err, PV_ERR_USAGE, "modes=%d exceeds the kernel's %d modes", M, Mk);
-    pv_mortar *mt = mortar ? pv_mortar_new(&E->layer, &E->track, a, M, err) : NULL;
-    if (mortar && !mt) return -1;
-    /* unknowns: u_top, u_bot; mortar: its block (contact tractions, plate, rails U_R, V_R) */
-    const size_t nx = mortar ? pv_mortar_unknowns(mt) : 0, n = 2 * n3 + nx;
-    double complex *A = calloc(n * n, sizeof *A), *b = calloc(n, sizeof *b);
-    pv_track_tab tt;
-    if (pv_track_tab_init(&tt, &E->track, a, M, err)) {
-        pv_mortar_free(mt);
-        return -1;
-    }
-    double complex (*K)[6][6] = malloc((size_t)M * sizeof *K);
-    lapack_int *ipiv = malloc(n * sizeof *ipiv);
-    double *cs = malloc(n * sizeof *cs);
-    if (!A || !b || !K || !ipiv || !cs) {
-        free(A); free(b); free(K); free(ipiv); free(cs); pv_mortar_free(mt); pv_track_tab_free(&tt);
-        return pv_fail(err, PV_ERR_RUNTIME, "out of memory in the coupling solve (M=%d)", M);
-    }
-    int rc = 0;
-    for (int m = 0; m < M && !rc; m++) rc = pv_layer_stiffness(&E->layer, q, m * M_PI / a, omega, K[m], err);
-    if (rc) goto done;
-    pv_track_k tk;
-    pv_track_k_at(&E->track, q, omega, &tk);
-#define UT(c, m) ((size_t)(c) * M + (m))              /* unknown u_top */
-#define UB(c, m) (n3 + (size_t)(c) * M + (m))         /* unknown u_bot */
-#define CK(c, m) ((size_t)(c) * Mk + (m))             /* kernel compliance index */
-#define AT(i, j) A[(size_t)(j) * n + (size_t)(i)]       /* column-major, LAPACK's own layout */
-    for (int c = 0; c < 3; c++)
-        for (int mo = 0; mo < M; mo++) {
-            size_t rt = UT(c, mo), rb = UB(c, mo);
-            if (c == 1 && mo == 0) { /* sin(0 y) = 0: no y mode 0 */
-                AT(rt, rt) = 1;
-                AT(rb, rb) = 1;
-                continue;
-            }
-            /* top: Nrm t_top + KT u_top = f */
-            double nrm = pv_mode_norm(c, mo, a);
-            for (int c2 = 0; c2 < 3; c2++) {
-                if (c2 == 1 && mo == 0) continue;
-                AT(rt, UT(c2, mo)) += nrm * K[mo][c][c2];
-                AT(rt, UB(c2, mo)) += nrm * K[mo][c][3 + c2];
-            }
-            if (tt.geo) /* KT is zero for track=none, strip and the mortar */
-                for (int mi = 0; mi < M; mi++) AT(rt, UT(c, mi)) += pv_track_kt(&tk, &tt, c, mo, mi);
-            b[rt] = tt.f[UT(c, mo)];
-            /* bottom: Nrm u_bot + C t_bot = 0, t_bot = K_bt u_top + K_bb u_bot per mode */
-            AT(rb, rb) += nrm;
-            for (int c1 = 0; c1 < 3; c1++)
-                for (int mi = 0; mi < M; mi++) {
-                    if (c1 == 1 && mi == 0) continue;
-                    double complex Cv = C[CK(c, mo) * Nk + CK(c1, mi)];
-                    if (Cv == 0) continue;
-                    for (int c2 = 0; c2 < 3; c2++) {
-                        if (c2 == 1 && mi == 0) continue;
-                        AT(rb, UT(c2, mi)) += Cv * K[mi][3 + c1][c2];
-                        AT(rb, UB(c2, mi)) += Cv * K[mi][3 + c1][3 + c2];
-                    }
-                }
-        }
-    if (mortar && pv_mortar_assemble(mt, q, omega, C, Mk, A, n, 2 * n3, b, err)) {
-        rc = -1;
-        goto done;
-    }
-    /* row equilibration, then LU with a condition estimate; |re| + |im| is
-     * within sqrt 2 of the modulus and needs no hypot */
-    for (size_t i = 0; i < n; i++) {
-        double s = 0;
-        for (size_t j = 0; j < n; j++) s = fmax(s, fabs(creal(AT(i, j))) + fabs(cimag(AT(i, j))));
-        if (!(s > 0) || !isfinite(s)) {
-            rc = pv_fail(err, PV_ERR_RUNTIME, "coupling system row %zu is %s at q=%g", i,
-                         isfinite(s) ? "zero" : "not finite", q);
-            goto done;
-        }
-        double inv = 1 / s;
-        for (size_t j = 0; j < n; j++) AT(i, j) *= inv;
-        b[i] *= inv;
-    }
-    /* the mortar's columns (tractions and body unknowns) equilibrated too */
-    for (size_t j = 0; j < n; j++) cs[j] = 1;
-    for (size_t j = 2 * n3; j < n; j++) {
-        double s = 0;
-        for (size_t i = 0; i < n; i++) s = fmax(s, fabs(creal(AT(i, j))) + fabs(cimag(AT(i, j))));
-        if (s > 0 && isfinite(s)) {
-            cs[j] = 1 / s;
-            for (size_t i = 0; i < n; i++) AT(i, j) *= cs[j];
-        }
-    }
-    double anorm = LAPACKE_zlange(LAPACK_COL_MAJOR, '1', (lapack_int)n, (lapack_int)n, A, (lapack_int)n);
-    lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, A, (lapack_int)n, ipiv);
-    if (info != 0) {
-        rc = pv_fail(err, PV_ERR_RUNTIME, "coupling system singular at q=%g (zgetrf info %d)", q, (int)info);
-        goto done;
-    }
-    double rcond = 0;
-    LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', (lapack_int)n, A, (lapack_int)n, anorm, &rcond);
-    out->rcond = rcond;
-    LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, A, (lapack_int)n, ipiv, b, (lapack_int)n);
-    for (size_t j = 2 * n3; j < n; j++) b[j] *= cs[j];
+    const int M = p->E.M;
+    const size_t n3 = p->n3, n = p->n;
+    const double complex *x = p->b, (*K)[6][6] = (const double complex (*)[6][6])p->K;
     for (size_t i = 0; i < n3; i++) {
-        out->u_top[i] = b[i];
-        out->u_bot[i] = b[n3 + i];
+        out->u_top[i] = x[i];
+        out->u_bot[i] = x[n3 + i];
     }
     /* traction on the ground = minus the traction on the layer's base */
     for (int c = 0; c < 3; c++)
@@ -155,36 +291,47 @@ int pv_couple_solve(const pv_embankment *E, double q, double omega, const double
             double complex t = 0;
             if (!(c == 1 && m == 0))
                 for (int c2 = 0; c2 < 3; c2++)
-                    t += K[m][3 + c][c2] * b[UT(c2, m)] + K[m][3 + c][3 + c2] * b[UB(c2, m)];
+                    t += K[m][3 + c][c2] * x[UT(c2, m)] + K[m][3 + c][3 + c2] * x[UB(c2, m)];
             out->Tg[UT(c, m)] = -t;
         }
-    out->Fz_ground = 2 * a * out->Tg[UT(2, 0)];
+    out->Fz_ground = 2 * p->E.a * out->Tg[UT(2, 0)];
     /* the embankment top on the centre line, and the rail's vertical displacement:
      * the mean of w_top (or of the plate) over its strip */
     out->top0[0] = out->top0[1] = out->top0[2] = 0;
     for (int m = 0; m < M; m++) {
-        out->top0[0] += b[UT(0, m)];
-        out->top0[2] += b[UT(2, m)];
+        out->top0[0] += x[UT(0, m)];
+        out->top0[2] += x[UT(2, m)];
     }
     out->nplate = out->nrail = 0;
     out->w_rail = out->rail_x = out->rail_y = 0;
-    if (mortar) {
-        pv_mortar_out mout;
-        pv_mortar_extract(mt, b + 2 * n3, out->top0, &mout);
-        copy_mortar_out(out, &mout);
+    if (p->mortar) {
+        pv_mortar_out mo;
+        pv_mortar_extract(p->mortar, x + 2 * n3, out->top0, &mo);
+        copy_mortar_out(out, &mo);
     } else {
-        for (int m = 0; m < M; m++) out->w_rail += tt.wr[m] * b[UT(2, m)];
+        for (int m = 0; m < M; m++) out->w_rail += p->tt.wr[m] * x[UT(2, m)];
     }
     for (size_t i = 0; i < n; i++)
-        if (!isfinite(creal(b[i])) || !isfinite(cimag(b[i]))) {
-            rc = pv_fail(err, PV_ERR_RUNTIME, "coupling solution not finite at q=%g", q);
-            break;
-        }
-#undef UT
-#undef UB
-#undef CK
-#undef AT
-done:
-    free(A); free(b); free(K); free(ipiv); free(cs); pv_mortar_free(mt); pv_track_tab_free(&tt);
+        if (!isfinite(creal(x[i])) || !isfinite(cimag(x[i])))
+            return step_fail(err, "extract", q, "solution not finite (unknown %zu)", i);
+    return 0;
+}
+
+int pv_couple_solve_plan(pv_couple_plan *p, double q, double omega, const double complex *C, pv_couple_out *out,
+                         pv_err *err)
+{
+    if (assemble(p, q, omega, C, err)) return -1;
+    if (equilibrate(p, q, err)) return -1;
+    if (factor_solve(p, q, &out->rcond, err)) return -1;
+    return extract(p, q, out, err);
+}
+
+int pv_couple_solve(const pv_embankment *E, double q, double omega, const double complex *C, int Mk,
+                    pv_couple_out *out, pv_err *err)
+{
+    pv_couple_plan *p = pv_couple_plan_new(E, Mk, err);
+    if (!p) return -1;
+    int rc = pv_couple_solve_plan(p, q, omega, C, out, err);
+    pv_couple_plan_free(p);
     return rc;
 }

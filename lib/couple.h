@@ -36,12 +36,31 @@ typedef struct {
 
 int pv_embankment_check(const pv_embankment *E, pv_err *err);
 
-/* C is the kernel's compliance of this case, 3Mk x 3Mk with Mk >= E->M. The
- * outputs (allocated by the caller, 3M each) are per unit axle load (1 N).
+/* A solve's workspace, built once per stream like an FFTW plan: for the
+ * embankment E (checked: pv_embankment_check) over a kernel of Mk >= E->M
+ * modes, every size, buffer and table that does not depend on q. One plan
+ * per thread; NULL on failure (err says why). */
+typedef struct pv_couple_plan pv_couple_plan;
+pv_couple_plan *pv_couple_plan_new(const pv_embankment *E, int Mk, pv_err *err);
+void pv_couple_plan_free(pv_couple_plan *p);
+
+/* C is the kernel's compliance of this case, 3Mk x 3Mk. The outputs
+ * (allocated by the caller, 3M each) are per unit axle load (1 N).
  * Unknowns: u_top, u_bot (3M each) and, for the mortar form, the contact
- * tractions (nI), the plate coefficients (np) and the rail feet U_R, V_R. */
+ * tractions (nI), the plate coefficients (np) and the rail feet U_R, V_R.
+ * The steps: assemble, equilibrate, factor (zgetrf, zgecon, zgetrs), extract;
+ * a failure returns -1 with err naming the step and q. */
+int pv_couple_solve_plan(pv_couple_plan *p, double q, double omega, const double complex *C, pv_couple_out *out,
+                         pv_err *err);
+
+/* The same without a plan kept: plan, solve, free. */
 int pv_couple_solve(const pv_embankment *E, double q, double omega, const double complex *C, int Mk,
                     pv_couple_out *out, pv_err *err);
+
+/* A LAPACK routine's info after the solve's step: 0 when it is 0, else -1
+ * with err saying "coupling at q=Q, STEP: ROUTINE info N: ..." (zgetrf's
+ * positive info: the exactly zero pivot). */
+int pv_couple_lapack_check(int info, const char *routine, const char *step, double q, pv_err *err);
 
 /* The mortar form's tail (mortar.h, pv_mortar_tail_at) for the embankment E
  * (its layer, track, a_e and M): Ft (nI x nI) and t0 (3 x nI). */
