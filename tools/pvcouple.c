@@ -142,6 +142,7 @@ int main(int argc, char **argv)
     int Mk = 0, first = 1, warned = 0;
     size_t nr = 0, nh = 0, n3 = 0;
     double complex *ut = NULL, *ub = NULL, *Tg = NULL, *T = NULL;
+    pv_couple_plan *plan = NULL; /* one per stream, built on the first frame */
     int got;
     while ((got = read_pair(rd, &fc, &fr, &err)) == 1) {
         char what[300];
@@ -167,7 +168,7 @@ int main(int argc, char **argv)
             E.M = pv_is_set(a, "modes") ? (int)pv_get_int(a, "modes") : Mk;
             if (E.M > Mk)
                 pv_tool_fail(&tool, PV_ERR_USAGE, "modes=%d exceeds the kernel stream's %d modes", E.M, Mk);
-            if (pv_embankment_check(&E, &err)) pv_tool_die(&tool, &err);
+            if (!(plan = pv_couple_plan_new(&E, Mk, &err))) pv_tool_die(&tool, &err);
             n3 = 3 * (size_t)E.M;
             ut = pv_tool_alloc(&tool, n3, sizeof *ut);
             ub = pv_tool_alloc(&tool, n3, sizeof *ub);
@@ -204,7 +205,7 @@ int main(int argc, char **argv)
         const double complex *C = fc.data, *R = fr.data;
         for (size_t h = 0; h < nh; h++) {
             pv_couple_out co = {.u_top = ut, .u_bot = ub, .Tg = Tg};
-            if (pv_couple_solve(&E, q, w, C + h * Nk * Nk, Mk, &co, &err)) pv_tool_die(&tool, &err);
+            if (pv_couple_solve_plan(plan, q, w, C + h * Nk * Nk, &co, &err)) pv_tool_die(&tool, &err);
             /* co.Tg uses the M-mode layout; spread into the kernel's Mk layout */
             memset(T, 0, Nk * sizeof *T);
             for (int c = 0; c < 3; c++)
@@ -292,6 +293,7 @@ int main(int argc, char **argv)
     if (pv_qtrack_finish(&track, 0, &err)) pv_tool_die(&tool, &err);
     pv_qtrack_free(&track);
     if (pv_writer_close(wr, &err)) pv_tool_die(&tool, &err);
+    pv_couple_plan_free(plan);
     free(ut);
     free(ub);
     free(Tg);
