@@ -1,5 +1,7 @@
-/* Benchmark of pvcouple's solve per q and hydraulic case for 16/32/64 modes,
- * against the kernel's time for the same q (make bench; medians). */
+/* Benchmark of pvcouple's solve per q and hydraulic case for 16/32/64 modes
+ * (the default mortar form and sleeper=weak), against the kernel's time for
+ * the same q (make bench; medians): with one plan reused over the q values,
+ * as pvcouple does, and as a fresh pv_couple_solve (plan, solve, free). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -9,6 +11,46 @@
 #include "couple.h"
 #include "benchutil.h"
 #include "ground.h"
+
+enum { NRUN = 9 };
+
+/* Median seconds of NRUN solves at q with a plan kept (plan != NULL) or fresh. */
+static double time_solves(const pv_embankment *E, pv_couple_plan *plan, double q, double V,
+                          const double complex *C, int Mk, pv_couple_out *o, pv_err *e)
+{
+    double t[NRUN];
+    for (int r = 0; r < NRUN; r++) {
+        double t0 = bench_now();
+        int rc = plan ? pv_couple_solve_plan(plan, q, q * V, C, o, e) : pv_couple_solve(E, q, q * V, C, Mk, o, e);
+        t[r] = bench_now() - t0;
+        if (rc) return -1;
+    }
+    return bench_median(t, NRUN);
+}
+
+static int bench_form(const char *form, const pv_embankment *E, double q, double V, const double complex *C,
+                      double mk)
+{
+    size_t n3 = 3 * (size_t)E->M;
+    double complex *ut = malloc(n3 * sizeof *ut), *ub = malloc(n3 * sizeof *ub), *Tg = malloc(n3 * sizeof *Tg);
+    pv_couple_out o = {.u_top = ut, .u_bot = ub, .Tg = Tg};
+    pv_err e = {0};
+    pv_couple_plan *plan = pv_couple_plan_new(E, E->M, &e);
+    double mp = plan ? time_solves(E, plan, q, V, C, E->M, &o, &e) : -1;
+    double mf = mp >= 0 ? time_solves(E, NULL, q, V, C, E->M, &o, &e) : -1;
+    pv_couple_plan_free(plan);
+    free(ut);
+    free(ub);
+    free(Tg);
+    if (mp < 0 || mf < 0) {
+        fprintf(stderr, "%s\n", e.msg);
+        return -1;
+    }
+    printf("coupling M=%d %-6s: %.2f ms per q and case with a plan, %.2f ms fresh (plan/fresh = %.2f); "
+           "the kernel for the same q and case %.1f ms: coupling/kernel = %.2f\n",
+           E->M, form, 1e3 * mp, 1e3 * mf, mp / mf, 1e3 * mk, mp / mk);
+    return 0;
+}
 
 int main(void)
 {
@@ -25,34 +67,24 @@ int main(void)
         gc.nhyd = 1;
         gc.hyd[0] = PV_HYD_IMPERMEABLE;
         size_t N = pv_proj_size(M);
-        double complex *C = malloc(N * N * sizeof *C), *ut = malloc(N * sizeof *ut),
-                       *ub = malloc(N * sizeof *ub), *Tg = malloc(N * sizeof *Tg);
+        double complex *C = malloc(N * N * sizeof *C);
         pv_err e;
-        double q = 0.5, tk[5], tc[9];
+        double q = 0.5, tk[5];
         for (int r = 0; r < 5; r++) {
             double t0 = bench_now();
             pv_ground_at(&gc, q, C, NULL, NULL, &e);
             tk[r] = bench_now() - t0;
         }
+        double mk = bench_median(tk, 5);
         pv_embankment E = {0};
         E.layer = pv_layer_table3();
         pv_track_paper(&E.track);
         E.a = 4;
         E.M = M;
-        for (int r = 0; r < 9; r++) {
-            pv_couple_out o = {.u_top = ut, .u_bot = ub, .Tg = Tg};
-            double t0 = bench_now();
-            if (pv_couple_solve(&E, q, q * gc.V, C, M, &o, &e)) {
-                fprintf(stderr, "%s\n", e.msg);
-                return 1;
-            }
-            tc[r] = bench_now() - t0;
-        }
-        double mk = bench_median(tk, 5), mc = bench_median(tc, 9);
-        printf("coupling M=%d: %.2f ms per q and case (system %zu x %zu); the kernel for the same q "
-               "and case %.1f ms: coupling/kernel = %.2f\n",
-               M, 1e3 * mc, 2 * N, 2 * N, 1e3 * mk, mc / mk);
-        free(C); free(ut); free(ub); free(Tg);
+        if (bench_form("mortar", &E, q, gc.V, C, mk)) return 1;
+        E.track.sleeper = PV_SLEEPER_WEAK;
+        if (bench_form("weak", &E, q, gc.V, C, mk)) return 1;
+        free(C);
     }
     return 0;
 }
