@@ -1,7 +1,8 @@
 /* Track-embankment-ground coupling for one q and one hydraulic case: the
- * layer's modal stiffness, the track operator on its top and the ground's
- * footprint compliance under its base, solved together (docs/THEORY.md 5,
- * 6: the layer and the coupling). */
+ * layer's modal stiffness, the track operator on its top (track.h; the
+ * mortar form's block: mortar.h) and the ground's footprint compliance under
+ * its base, solved together (docs/THEORY.md 5, 6: the layer and the
+ * coupling), with a plan built once per stream. */
 #ifndef PV_COUPLE_H
 #define PV_COUPLE_H
 

@@ -1,3 +1,10 @@
+/* The track's parameters and what every sleeper form shares (track.h): the
+ * rails' (61) and the plate's constants, the strip and sleeper integrals
+ * (62)-(64), the load, and the operator that puts the rails and the plate on
+ * the layer's modes for the weak and literal forms (with its q-independent
+ * tables, pv_track_tab). One job: the track as the modes see it. The mortar
+ * form, whose bodies have their own unknowns, is lib/mortar.c; the coupled
+ * system that uses both is lib/couple.c. */
 #include "track.h"
 
 #include <math.h>

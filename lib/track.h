@@ -1,7 +1,9 @@
 /* The track on the embankment top: two rails (Euler-Bernoulli beams in z and
  * y, rods in x) on strips of width c at y = +-b_R, and the sleepers as an
  * orthotropic Kirchhoff plate over |y| < b_s, stiff across the track only.
- * docs/THEORY.md section 6 gives the model and the paper's (9)-(11), (58)-(64). */
+ * docs/THEORY.md section 6 gives the model and the paper's (9)-(11), (58)-(64).
+ * Here: the parameters, what all sleeper forms share and the weak and literal
+ * forms' operator on the modes; the mortar form is mortar.h. */
 #ifndef PV_TRACK_H
 #define PV_TRACK_H
 
