@@ -1,13 +1,15 @@
 /* Track-embankment-ground coupling for one q and one hydraulic case: the
- * layer's modal stiffness, the track operator on its top and the ground's
- * footprint compliance under its base, solved together (docs/THEORY.md 5,
- * 6: the layer and the coupling). */
+ * layer's modal stiffness, the track operator on its top (track.h; the
+ * mortar form's block: mortar.h) and the ground's footprint compliance under
+ * its base, solved together (docs/THEORY.md 5, 6: the layer and the
+ * coupling), with a plan built once per stream. */
 #ifndef PV_COUPLE_H
 #define PV_COUPLE_H
 
 #include <complex.h>
 
 #include "layer.h"
+#include "mortar.h"
 #include "track.h"
 
 typedef struct {
@@ -25,7 +27,7 @@ typedef struct {
     double complex w_rail;         /* the rail's vertical displacement, m per N */
     double complex top0[3];        /* the embankment top at y = 0 (ux, uy = 0, uz): the modes;
                                       mortar: ux with the tail, uz the plate's w_p(0); m per N */
-    /* PV_SLEEPER_MORTAR (else nplate = nrail = 0); see track.h for the functions */
+    /* PV_SLEEPER_MORTAR (else nplate = nrail = 0); mortar.h: pv_mortar_out, the functions */
     int nplate, nrail;                /* plate functions, rail-foot functions per direction */
     double complex wp[PV_PLATE_MAX];  /* plate deflection coefficients w_j, m per N */
     double complex lam[PV_PLATE_MAX]; /* plate contact traction l_k, Pa per N */
@@ -35,28 +37,34 @@ typedef struct {
 
 int pv_embankment_check(const pv_embankment *E, pv_err *err);
 
-/* C is the kernel's compliance of this case, 3Mk x 3Mk with Mk >= E->M. The
- * outputs (allocated by the caller, 3M each) are per unit axle load (1 N).
+/* A solve's workspace, built once per stream like an FFTW plan: for the
+ * embankment E (checked: pv_embankment_check) over a kernel of Mk >= E->M
+ * modes, every size, buffer and table that does not depend on q. One plan
+ * per thread; NULL on failure (err says why). */
+typedef struct pv_couple_plan pv_couple_plan;
+pv_couple_plan *pv_couple_plan_new(const pv_embankment *E, int Mk, pv_err *err);
+void pv_couple_plan_free(pv_couple_plan *p);
+
+/* C is the kernel's compliance of this case, 3Mk x 3Mk. The outputs
+ * (allocated by the caller, 3M each) are per unit axle load (1 N).
  * Unknowns: u_top, u_bot (3M each) and, for the mortar form, the contact
- * tractions (nI), the plate coefficients (np) and the rail feet U_R, V_R. */
+ * tractions (nI), the plate coefficients (np) and the rail feet U_R, V_R.
+ * The steps: assemble, equilibrate, factor (zgetrf, zgecon, zgetrs), extract;
+ * a failure returns -1 with err naming the step and q. */
+int pv_couple_solve_plan(pv_couple_plan *p, double q, double omega, const double complex *C, pv_couple_out *out,
+                         pv_err *err);
+
+/* The same without a plan kept: plan, solve, free. */
 int pv_couple_solve(const pv_embankment *E, double q, double omega, const double complex *C, int Mk,
                     pv_couple_out *out, pv_err *err);
 
-/* Mortar form: the layer modes m >= M that the coupled system leaves out,
- * loaded by the contact tractions alone (their horizontal response to the
- * rails and their own ground response are dropped): for modes M <= m < Mt
- * (pv_mortar_tail_modes, at least PV_MORTAR_TAIL M) and an asymptotic
- * remainder beyond,
- *   Ft[I nI + J] = sum_{m >= M} B_Im F_m[c_I][c_J] B_Jm / a_e   (nI x nI)
- *   t0[c nI + J] = sum_{m >= M} F_m[c][c_J] B_Jm / a_e          (3 x nI)
- * with F_m the top's 3x3 flexibility of layer mode m on its base support
- * (pv_tail_kind: the ground's diagonal block of mode M - 1 scaled by
- * k_{M-1} / k_m, or rigid): the tail's displacement in the contact conditions
- * and, t0, at y = 0 (pv_couple_solve uses its x row). nI = np + 2 nr
- * (pv_mortar_sizes). */
-#define PV_MORTAR_TAIL 16
-#define PV_MORTAR_TAIL_MAX 4096 /* tail modes of the mortar form at most */
-int pv_mortar_tail_modes(const pv_embankment *E);
+/* A LAPACK routine's info after the solve's step: 0 when it is 0, else -1
+ * with err saying "coupling at q=Q, STEP: ROUTINE info N: ..." (zgetrf's
+ * positive info: the exactly zero pivot). */
+int pv_couple_lapack_check(int info, const char *routine, const char *step, double q, pv_err *err);
+
+/* The mortar form's tail (mortar.h, pv_mortar_tail_at) for the embankment E
+ * (its layer, track, a_e and M): Ft (nI x nI) and t0 (3 x nI). */
 int pv_mortar_tail(const pv_embankment *E, double q, double omega, const double complex *C, int Mk,
                    double complex *Ft, double complex *t0, pv_err *err);
 
