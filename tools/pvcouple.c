@@ -7,6 +7,7 @@
 
 #include "blas.h"
 #include "casemeta.h"
+#include "chainkeys.h"
 #include "couple.h"
 #include "qstream.h"
 #include "tool.h"
@@ -98,6 +99,223 @@ static void copy_case_meta(pv_meta *dst, const pv_meta *src)
     }
 }
 
+/* The embankment and track from the parameters; a_e and the modes come from
+ * the kernel stream's first frame. */
+static void parse_embankment(const pv_args *a, pv_embankment *E)
+{
+    memset(E, 0, sizeof *E);
+    double mu_e = pv_get_choice(a, "embankment") == 1 ? 54e6 : 5.4e6;
+    if (pv_is_set(a, "mu_e")) mu_e = pv_get_double(a, "mu_e");
+    double nu_e = pv_get_double(a, "nu_e");
+    E->layer.mu = mu_e;
+    E->layer.lambda = 2 * mu_e * nu_e / (1 - 2 * nu_e);
+    E->layer.rho = pv_get_double(a, "rho_e");
+    E->layer.delta = pv_get_double(a, "delta_e");
+    E->layer.d = pv_get_double(a, "d");
+    pv_track_paper(&E->track);
+    E->track.kind = (pv_track_kind)pv_get_choice(a, "track");
+    E->track.sleeper = (pv_sleeper_form)pv_get_choice(a, "sleeper");
+    E->track.strip_b = pv_get_double(a, "strip_b");
+    E->track.c = pv_get_double(a, "c");
+    E->track.A_R = pv_get_double(a, "A_R");
+    E->track.E_R = pv_get_double(a, "E_R");
+    E->track.rho_R = pv_get_double(a, "rho_R");
+    E->track.I_yR = pv_get_double(a, "I_yR");
+    E->track.I_zR = pv_get_double(a, "I_zR");
+    E->track.b_R = pv_get_double(a, "b_R");
+    E->track.E_Sk = pv_get_double(a, "E_Sk");
+    E->track.rho_S = pv_get_double(a, "rho_S");
+    E->track.b_s = pv_get_double(a, "b_s");
+    E->track.h_s = pv_get_double(a, "h_s");
+}
+
+/* What stays the same over the stream: the case of its first frame, the
+ * coupling plan, the work arrays, the writer. */
+typedef struct {
+    pv_embankment E;
+    pv_ground_case gc0;
+    pv_receiver *rc0;
+    int Mk;
+    size_t nr, nh;
+    pv_couple_plan *plan;
+    double complex *ut, *ub, *Tg, *T;
+    pv_writer *wr;
+    double rwarn;
+    int warned;
+} stream;
+
+/* The first frame fixes the case: the footprint, the modes and the plan. */
+static void start_stream(stream *S, const pv_args *a, const pv_ground_case *gc, pv_receiver *rcs)
+{
+    pv_err err = {0};
+    S->gc0 = *gc;
+    S->rc0 = rcs;
+    S->Mk = gc->proj.M;
+    S->nr = gc->nr;
+    S->nh = (size_t)gc->nhyd;
+    if (pv_is_set(a, "ae") && fabs(pv_get_double(a, "ae") - gc->proj.a) > 1e-12 * gc->proj.a)
+        pv_tool_fail(&tool, PV_ERR_USAGE,
+                     "ae=%g differs from the kernel stream's footprint half-width %g: rerun "
+                     "pvkernel with ae=%g", pv_get_double(a, "ae"), gc->proj.a, pv_get_double(a, "ae"));
+    S->E.a = gc->proj.a;
+    S->E.M = pv_is_set(a, "modes") ? (int)pv_get_int(a, "modes") : S->Mk;
+    if (S->E.M > S->Mk)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "modes=%d exceeds the kernel stream's %d modes", S->E.M, S->Mk);
+    if (!(S->plan = pv_couple_plan_new(&S->E, S->Mk, &err))) pv_tool_die(&tool, &err);
+    size_t n3 = 3 * (size_t)S->E.M, Nk = 3 * (size_t)S->Mk;
+    S->ut = pv_tool_alloc(&tool, n3, sizeof *S->ut);
+    S->ub = pv_tool_alloc(&tool, n3, sizeof *S->ub);
+    S->Tg = pv_tool_alloc(&tool, Nk, sizeof *S->Tg);
+    S->T = pv_tool_alloc(&tool, Nk, sizeof *S->T);
+    pv_tool_refuse_terminal_output(&tool);
+    S->wr = pv_writer_new(stdout, "<stdout>", 0);
+    if (!S->wr) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+}
+
+/* A later frame repeats the first one's layout; its payloads have the sizes it implies. */
+static void check_frames(const stream *S, const pv_ground_case *gc, const pv_frame *fc,
+                         const pv_frame *fr, const char *what)
+{
+    if (gc->proj.M != S->Mk || gc->proj.a != S->gc0.proj.a || (size_t)gc->nhyd != S->nh ||
+        gc->nr != S->nr || gc->V != S->gc0.V || gc->Omega != S->gc0.Omega)
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: the kernel stream changes its case "
+                     "(footprint, modes, hydraulic cases, receivers or load) midway", what);
+    size_t Nk = 3 * (size_t)S->Mk;
+    if (fc->dtype != PV_C128 || fc->count != S->nh * Nk * Nk)
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "compliance frame holds %llu values, expected %zu",
+                     (unsigned long long)fc->count, S->nh * Nk * Nk);
+    if (S->nr && (fr->dtype != PV_C128 || fr->count != S->nh * S->nr * 4 * Nk))
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "receivers frame holds %llu values, expected %zu",
+                     (unsigned long long)fr->count, S->nh * S->nr * 4 * Nk);
+}
+
+/* Solves every hydraulic case of one q: the receivers, the rail and the top
+ * into out; the force reaching the ground and the condition into fz, rcq. */
+static void solve_q(stream *S, double q, double w, const pv_frame *fc, const pv_frame *fr,
+                    double complex *out, double *fz, double *rcq)
+{
+    pv_err err = {0};
+    size_t Nk = 3 * (size_t)S->Mk, nr = S->nr, nrec = nr + 2;
+    const double complex *C = fc->data, *R = fr->data;
+    for (size_t h = 0; h < S->nh; h++) {
+        pv_couple_out co = {.u_top = S->ut, .u_bot = S->ub, .Tg = S->Tg};
+        if (pv_couple_solve_plan(S->plan, q, w, C + h * Nk * Nk, &co, &err)) pv_tool_die(&tool, &err);
+        /* co.Tg uses the M-mode layout; spread into the kernel's Mk layout */
+        memset(S->T, 0, Nk * sizeof *S->T);
+        for (int c = 0; c < 3; c++)
+            for (int m = 0; m < S->E.M; m++) S->T[(size_t)c * S->Mk + m] = S->Tg[(size_t)c * S->E.M + m];
+        if (co.rcond < S->rwarn && !S->warned) {
+            fprintf(stderr, "pvcouple: warning: coupling system poorly conditioned at q=%g "
+                            "(rcond %.2g); results there may be inaccurate\n", q, co.rcond);
+            S->warned = 1;
+        }
+        for (size_t r = 0; r < nr; r++)
+            for (int i = 0; i < 4; i++) {
+                double complex v = 0;
+                const double complex *Rr = R + ((h * nr + r) * 4 + i) * Nk;
+                for (size_t j = 0; j < Nk; j++) v += Rr[j] * S->T[j];
+                out[(h * nrec + r) * 4 + i] = v;
+            }
+        /* rail: its vertical displacement (the mean of w_top, or of the plate for
+         * sleeper=mortar, over its strip); top: the centre line y = 0 */
+        out[(h * nrec + nr) * 4 + 2] = co.w_rail;
+        out[(h * nrec + nr + 1) * 4 + 0] = co.top0[0];
+        out[(h * nrec + nr + 1) * 4 + 2] = co.top0[2];
+        fz[h] = creal(co.Fz_ground);
+        rcq[h] = co.rcond;
+    }
+}
+
+/* The receivers of the kernel stream, then the rail head (its strip centre)
+ * and the embankment top, both at z = -d. */
+static void put_receivers(const stream *S, pv_frame *fo)
+{
+    size_t nr = S->nr, nrec = nr + 2;
+    double *ys = pv_tool_alloc(&tool, nrec, sizeof *ys), *zs = pv_tool_alloc(&tool, nrec, sizeof *zs);
+    char **names = pv_tool_alloc(&tool, nrec, sizeof *names);
+    char *buf = pv_tool_alloc(&tool, nrec, PV_RECEIVER_NAME_MAX);
+    for (size_t r = 0; r < nr; r++) {
+        ys[r] = S->rc0[r].y;
+        zs[r] = S->rc0[r].z;
+    }
+    ys[nr] = S->E.track.kind == PV_TRACK_STRIP ? 0.0 : S->E.track.b_R;
+    ys[nr + 1] = 0.0;
+    zs[nr] = zs[nr + 1] = -S->E.layer.d;
+    pv_meta_put_list(&fo->meta, PV_KEY_RECEIVERS_Y, ys, nrec);
+    pv_meta_put_list(&fo->meta, PV_KEY_RECEIVERS_Z, zs, nrec);
+    static const char *const comp4[4] = {"ux", "uy", "uz", "pf"};
+    pv_frame_set_axis_labels(fo, 1, "component", 4, comp4);
+    for (size_t r = 0; r < nrec; r++) {
+        names[r] = buf + PV_RECEIVER_NAME_MAX * r;
+        if (r < nr) pv_receiver_name(names[r], S->rc0[r].y, S->rc0[r].z);
+        else snprintf(names[r], PV_RECEIVER_NAME_MAX, "%s", r == nr ? "rail" : "top");
+    }
+    pv_frame_set_axis_labels(fo, 2, "receiver", nrec, (const char *const *)names);
+    free(names);
+    free(buf);
+    free(ys);
+    free(zs);
+}
+
+/* The coupled frame's metadata: the kernel's case, the receivers, the
+ * embankment and track, and the per-q diagnostics of the solve. */
+static void put_meta(const stream *S, const pv_frame *fc, const double *fz, const double *rcq, pv_frame *fo)
+{
+    const pv_embankment *E = &S->E;
+    copy_case_meta(&fo->meta, &fc->meta);
+    put_receivers(S, fo);
+    const char *hn[PV_HYD_COUNT];
+    for (size_t h = 0; h < S->nh; h++) hn[h] = pv_hydraulic_name(S->gc0.hyd[h]);
+    pv_frame_set_axis_labels(fo, 3, "hydraulic", S->nh, hn);
+    pv_meta_set(&fo->meta, "embankment.mu", "%.17g", E->layer.mu);
+    pv_meta_set(&fo->meta, "embankment.lambda", "%.17g", E->layer.lambda);
+    pv_meta_set(&fo->meta, "embankment.rho", "%.17g", E->layer.rho);
+    pv_meta_set(&fo->meta, "embankment.delta", "%.17g", E->layer.delta);
+    pv_meta_set(&fo->meta, "embankment.d", "%.17g", E->layer.d);
+    pv_meta_set(&fo->meta, "couple.modes", "%d", E->M);
+    /* per hydraulic case: Re of the vertical force reaching the ground per
+     * newton of axle load, and the condition estimate of the solve */
+    pv_meta_put_list(&fo->meta, "couple.fz_ground", fz, S->nh);
+    pv_meta_put_list(&fo->meta, "couple.rcond", rcq, S->nh);
+    pv_meta_set(&fo->meta, "track", "%s", (const char *[]){"full", "none", "strip"}[E->track.kind]);
+    pv_meta_set(&fo->meta, "track.sleeper", "%s", (const char *[]){"weak", "literal", "mortar"}[E->track.sleeper]);
+    if (E->track.kind == PV_TRACK_FULL && E->track.sleeper == PV_SLEEPER_MORTAR) {
+        int np, nrf;
+        pv_mortar_sizes(&E->track, E->a, E->M, &np, &nrf);
+        pv_meta_set(&fo->meta, "track.plate_n", "%d", np);
+        pv_meta_set(&fo->meta, "track.rail_n", "%d", nrf);
+        pv_meta_set(&fo->meta, "track.mortar_tail", "%s", (const char *[]){"ground", "none", "rigid"}[E->track.tail]);
+    }
+    pv_meta_set(&fo->meta, PV_KEY_UNITS, "m per N of axle load (pf: Pa per N)");
+    pv_tool_history(&tool, fo);
+    pv_case_stamp(&fo->meta);
+}
+
+/* One q: its compliance and receivers frames in, its coupled frame out. */
+static void couple_q(stream *S, const pv_args *a, pv_frame *fc, pv_frame *fr, pv_qtrack *track,
+                     const char *what)
+{
+    pv_err err = {0};
+    if (pv_qtrack_add(track, &fc->meta, what, NULL, &err)) pv_tool_die(&tool, &err);
+    if (pv_case_fingerprint(&fr->meta) != pv_case_fingerprint(&fc->meta))
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: the receivers frame after it describes another case", what);
+    pv_ground_case gc;
+    pv_receiver *rcs;
+    if (pv_meta_get_case(&fc->meta, &gc, &rcs, &err)) pv_tool_die(&tool, &err);
+    if (!S->plan) start_stream(S, a, &gc, rcs);
+    else free(rcs);
+    check_frames(S, &gc, fc, fr, what);
+    pv_qframe qf;
+    if (pv_meta_get_qframe(&fc->meta, &qf, &err)) pv_tool_die(&tool, &err);
+    pv_frame fo;
+    if (pv_frame_init(&fo, PV_KIND_COUPLED, PV_C128, 4 * (S->nr + 2) * S->nh, &err)) pv_tool_die(&tool, &err);
+    double fz[PV_HYD_COUNT], rcq[PV_HYD_COUNT];
+    solve_q(S, qf.q, qf.omega, fc, fr, fo.data, fz, rcq);
+    put_meta(S, fc, fz, rcq, &fo);
+    if (pv_write(S->wr, &fo, &err)) pv_tool_die(&tool, &err);
+    pv_frame_free(&fo);
+}
+
 int main(int argc, char **argv)
 {
     pv_args *a = pv_tool_start(&tool, argc, argv);
@@ -107,200 +325,32 @@ int main(int argc, char **argv)
     FILE *in = pv_tool_open_input(&tool, a, &inname);
     pv_reader *rd = pv_reader_new(in, inname);
     if (!rd) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-    pv_writer *wr = NULL;
     pv_qtrack track;
     pv_qtrack_init(&track, inname);
-
-    pv_embankment E;
-    memset(&E, 0, sizeof E);
-    double mu_e = pv_get_choice(a, "embankment") == 1 ? 54e6 : 5.4e6;
-    if (pv_is_set(a, "mu_e")) mu_e = pv_get_double(a, "mu_e");
-    double nu_e = pv_get_double(a, "nu_e");
-    E.layer.mu = mu_e;
-    E.layer.lambda = 2 * mu_e * nu_e / (1 - 2 * nu_e);
-    E.layer.rho = pv_get_double(a, "rho_e");
-    E.layer.delta = pv_get_double(a, "delta_e");
-    E.layer.d = pv_get_double(a, "d");
-    pv_track_paper(&E.track);
-    E.track.kind = (pv_track_kind)pv_get_choice(a, "track");
-    E.track.sleeper = (pv_sleeper_form)pv_get_choice(a, "sleeper");
-    E.track.strip_b = pv_get_double(a, "strip_b");
-    E.track.c = pv_get_double(a, "c");
-    E.track.A_R = pv_get_double(a, "A_R");
-    E.track.E_R = pv_get_double(a, "E_R");
-    E.track.rho_R = pv_get_double(a, "rho_R");
-    E.track.I_yR = pv_get_double(a, "I_yR");
-    E.track.I_zR = pv_get_double(a, "I_zR");
-    E.track.b_R = pv_get_double(a, "b_R");
-    E.track.E_Sk = pv_get_double(a, "E_Sk");
-    E.track.rho_S = pv_get_double(a, "rho_S");
-    E.track.b_s = pv_get_double(a, "b_s");
-    E.track.h_s = pv_get_double(a, "h_s");
-    double rwarn = pv_get_double(a, "rcond_warn");
-
+    stream S;
+    memset(&S, 0, sizeof S);
+    parse_embankment(a, &S.E);
+    S.rwarn = pv_get_double(a, "rcond_warn");
     pv_frame fc, fr;
-    pv_ground_case gc0 = {0};
-    pv_receiver *rc0 = NULL;
-    int Mk = 0, first = 1, warned = 0;
-    size_t nr = 0, nh = 0, n3 = 0;
-    double complex *ut = NULL, *ub = NULL, *Tg = NULL, *T = NULL;
-    pv_couple_plan *plan = NULL; /* one per stream, built on the first frame */
     int got;
     while ((got = read_pair(rd, &fc, &fr, &err)) == 1) {
         char what[300];
         snprintf(what, sizeof what, "%s frame %llu", inname, (unsigned long long)pv_reader_frames(rd) - 2);
-        if (pv_qtrack_add(&track, &fc.meta, what, NULL, &err)) pv_tool_die(&tool, &err);
-        if (pv_case_fingerprint(&fr.meta) != pv_case_fingerprint(&fc.meta))
-            pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: the receivers frame after it describes another case",
-                         what);
-        pv_ground_case gc;
-        pv_receiver *rcs;
-        if (pv_meta_get_case(&fc.meta, &gc, &rcs, &err)) pv_tool_die(&tool, &err);
-        if (first) {
-            gc0 = gc;
-            rc0 = rcs;
-            Mk = gc.proj.M;
-            nr = gc.nr;
-            nh = (size_t)gc.nhyd;
-            if (pv_is_set(a, "ae") && fabs(pv_get_double(a, "ae") - gc.proj.a) > 1e-12 * gc.proj.a)
-                pv_tool_fail(&tool, PV_ERR_USAGE,
-                             "ae=%g differs from the kernel stream's footprint half-width %g: rerun "
-                             "pvkernel with ae=%g", pv_get_double(a, "ae"), gc.proj.a, pv_get_double(a, "ae"));
-            E.a = gc.proj.a;
-            E.M = pv_is_set(a, "modes") ? (int)pv_get_int(a, "modes") : Mk;
-            if (E.M > Mk)
-                pv_tool_fail(&tool, PV_ERR_USAGE, "modes=%d exceeds the kernel stream's %d modes", E.M, Mk);
-            if (!(plan = pv_couple_plan_new(&E, Mk, &err))) pv_tool_die(&tool, &err);
-            n3 = 3 * (size_t)E.M;
-            ut = pv_tool_alloc(&tool, n3, sizeof *ut);
-            ub = pv_tool_alloc(&tool, n3, sizeof *ub);
-            Tg = pv_tool_alloc(&tool, 3 * (size_t)Mk, sizeof *Tg);
-            T = pv_tool_alloc(&tool, 3 * (size_t)Mk, sizeof *T);
-            pv_tool_refuse_terminal_output(&tool);
-            wr = pv_writer_new(stdout, "<stdout>", 0);
-            if (!wr) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-            first = 0;
-        } else {
-            free(rcs);
-            if (gc.proj.M != Mk || gc.proj.a != gc0.proj.a || (size_t)gc.nhyd != nh || gc.nr != nr ||
-                gc.V != gc0.V || gc.Omega != gc0.Omega)
-                pv_tool_fail(&tool, PV_ERR_FORMAT, "frame %llu: the kernel stream changes its case "
-                             "(footprint, modes, hydraulic cases, receivers or load) midway",
-                             (unsigned long long)pv_reader_frames(rd) - 2);
-        }
-        size_t Nk = 3 * (size_t)Mk;
-        if (fc.dtype != PV_C128 || fc.count != nh * Nk * Nk)
-            pv_tool_fail(&tool, PV_ERR_FORMAT, "compliance frame holds %llu values, expected %zu",
-                         (unsigned long long)fc.count, nh * Nk * Nk);
-        if (nr && (fr.dtype != PV_C128 || fr.count != nh * nr * 4 * Nk))
-            pv_tool_fail(&tool, PV_ERR_FORMAT, "receivers frame holds %llu values, expected %zu",
-                         (unsigned long long)fr.count, nh * nr * 4 * Nk);
-        double q, w;
-        if (pv_meta_get_double(&fc.meta, "q", &q) || pv_meta_get_double(&fc.meta, "omega", &w))
-            pv_tool_fail(&tool, PV_ERR_FORMAT, "ground frame lacks q or omega");
-
-        size_t nrec = nr + 2;
-        pv_frame fo;
-        if (pv_frame_init(&fo, PV_KIND_COUPLED, PV_C128, 4 * nrec * nh, &err)) pv_tool_die(&tool, &err);
-        double complex *out = fo.data;
-        double fz[PV_HYD_COUNT], rcq[PV_HYD_COUNT];
-        const double complex *C = fc.data, *R = fr.data;
-        for (size_t h = 0; h < nh; h++) {
-            pv_couple_out co = {.u_top = ut, .u_bot = ub, .Tg = Tg};
-            if (pv_couple_solve_plan(plan, q, w, C + h * Nk * Nk, &co, &err)) pv_tool_die(&tool, &err);
-            /* co.Tg uses the M-mode layout; spread into the kernel's Mk layout */
-            memset(T, 0, Nk * sizeof *T);
-            for (int c = 0; c < 3; c++)
-                for (int m = 0; m < E.M; m++) T[(size_t)c * Mk + m] = Tg[(size_t)c * E.M + m];
-            if (co.rcond < rwarn && !warned) {
-                fprintf(stderr, "pvcouple: warning: coupling system poorly conditioned at q=%g "
-                                "(rcond %.2g); results there may be inaccurate\n", q, co.rcond);
-                warned = 1;
-            }
-            for (size_t r = 0; r < nr; r++)
-                for (int i = 0; i < 4; i++) {
-                    double complex v = 0;
-                    const double complex *Rr = R + ((h * nr + r) * 4 + i) * Nk;
-                    for (size_t j = 0; j < Nk; j++) v += Rr[j] * T[j];
-                    out[(h * nrec + r) * 4 + i] = v;
-                }
-            /* rail: its vertical displacement (the mean of w_top, or of the plate for
-             * sleeper=mortar, over its strip); top: the centre line y = 0 */
-            out[(h * nrec + nr) * 4 + 2] = co.w_rail;
-            out[(h * nrec + nr + 1) * 4 + 0] = co.top0[0];
-            out[(h * nrec + nr + 1) * 4 + 2] = co.top0[2];
-            fz[h] = creal(co.Fz_ground);
-            rcq[h] = co.rcond;
-        }
-        copy_case_meta(&fo.meta, &fc.meta);
-        /* the rail head (its strip centre) and the embankment top, z = -d */
-        {
-            double *ys = pv_tool_alloc(&tool, nrec, sizeof *ys), *zs = pv_tool_alloc(&tool, nrec, sizeof *zs);
-            for (size_t r = 0; r < nr; r++) {
-                ys[r] = rc0[r].y;
-                zs[r] = rc0[r].z;
-            }
-            ys[nr] = E.track.kind == PV_TRACK_STRIP ? 0.0 : E.track.b_R;
-            ys[nr + 1] = 0.0;
-            zs[nr] = zs[nr + 1] = -E.layer.d;
-            pv_meta_put_list(&fo.meta, "receivers.y", ys, nrec);
-            pv_meta_put_list(&fo.meta, "receivers.z", zs, nrec);
-            free(ys);
-            free(zs);
-        }
-        static const char *const comp4[4] = {"ux", "uy", "uz", "pf"};
-        pv_frame_set_axis_labels(&fo, 1, "component", 4, comp4);
-        char **names = pv_tool_alloc(&tool, nrec, sizeof *names);
-        char *buf = pv_tool_alloc(&tool, nrec, PV_RECEIVER_NAME_MAX);
-        for (size_t r = 0; r < nrec; r++) {
-            names[r] = buf + PV_RECEIVER_NAME_MAX * r;
-            if (r < nr) pv_receiver_name(names[r], rc0[r].y, rc0[r].z);
-            else snprintf(names[r], PV_RECEIVER_NAME_MAX, "%s", r == nr ? "rail" : "top");
-        }
-        pv_frame_set_axis_labels(&fo, 2, "receiver", nrec, (const char *const *)names);
-        free(names);
-        free(buf);
-        const char *hn[PV_HYD_COUNT];
-        for (size_t h = 0; h < nh; h++) hn[h] = pv_hydraulic_name(gc0.hyd[h]);
-        pv_frame_set_axis_labels(&fo, 3, "hydraulic", nh, hn);
-        pv_meta_set(&fo.meta, "embankment.mu", "%.17g", E.layer.mu);
-        pv_meta_set(&fo.meta, "embankment.lambda", "%.17g", E.layer.lambda);
-        pv_meta_set(&fo.meta, "embankment.rho", "%.17g", E.layer.rho);
-        pv_meta_set(&fo.meta, "embankment.delta", "%.17g", E.layer.delta);
-        pv_meta_set(&fo.meta, "embankment.d", "%.17g", E.layer.d);
-        pv_meta_set(&fo.meta, "couple.modes", "%d", E.M);
-        /* per hydraulic case: Re of the vertical force reaching the ground per
-         * newton of axle load, and the condition estimate of the solve */
-        pv_meta_put_list(&fo.meta, "couple.fz_ground", fz, nh);
-        pv_meta_put_list(&fo.meta, "couple.rcond", rcq, nh);
-        pv_meta_set(&fo.meta, "track", "%s", (const char *[]){"full", "none", "strip"}[E.track.kind]);
-        pv_meta_set(&fo.meta, "track.sleeper", "%s", (const char *[]){"weak", "literal", "mortar"}[E.track.sleeper]);
-        if (E.track.kind == PV_TRACK_FULL && E.track.sleeper == PV_SLEEPER_MORTAR) {
-            int np, nrf;
-            pv_mortar_sizes(&E.track, E.a, E.M, &np, &nrf);
-            pv_meta_set(&fo.meta, "track.plate_n", "%d", np);
-            pv_meta_set(&fo.meta, "track.rail_n", "%d", nrf);
-            pv_meta_set(&fo.meta, "track.mortar_tail", "%s", (const char *[]){"ground", "none", "rigid"}[E.track.tail]);
-        }
-        pv_meta_set(&fo.meta, "units", "m per N of axle load (pf: Pa per N)");
-        pv_tool_history(&tool, &fo);
-        pv_case_stamp(&fo.meta);
-        if (pv_write(wr, &fo, &err)) pv_tool_die(&tool, &err);
-        pv_frame_free(&fo);
+        couple_q(&S, a, &fc, &fr, &track, what);
         pv_frame_free(&fc);
         pv_frame_free(&fr);
     }
     if (got < 0) pv_tool_die(&tool, &err);
-    if (first) pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no ground frames in the stream", inname);
+    if (!S.plan) pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no ground frames in the stream", inname);
     if (pv_qtrack_finish(&track, 0, &err)) pv_tool_die(&tool, &err);
     pv_qtrack_free(&track);
-    if (pv_writer_close(wr, &err)) pv_tool_die(&tool, &err);
-    pv_couple_plan_free(plan);
-    free(ut);
-    free(ub);
-    free(Tg);
-    free(T);
-    free(rc0);
+    if (pv_writer_close(S.wr, &err)) pv_tool_die(&tool, &err);
+    pv_couple_plan_free(S.plan);
+    free(S.ut);
+    free(S.ub);
+    free(S.Tg);
+    free(S.T);
+    free(S.rc0);
     pv_reader_free(rd);
     pv_args_free(a);
     pv_tool_finish(&tool);
