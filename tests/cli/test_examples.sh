@@ -1,0 +1,143 @@
+#!/usr/bin/env bash
+# The worked studies of examples/ run at low resolution (QUICK=1), each into
+# its own temporary OUT directory with the tools under test (PV_BIN), so that
+# the examples cannot rot: every study must finish, make its picture, and give
+# its key number within a band around the value measured at that resolution
+# (examples/<study>/README.md quotes them). The bands are wide enough for
+# round-off and narrow enough to catch a wrong sign, a lost factor or a
+# broken recipe.
+suite=examples
+. "$(dirname "$0")/lib.sh"
+set -o pipefail
+bin=${PV_BIN:-$(dirname "$(command -v pvkernel)")}
+
+STUDIES="fig5 speed-sweep harmonic-doppler pore-pressure-depth custom-train custom-soil"
+
+# run_study NAME: runs examples/NAME with QUICK=1 into $T/NAME, its output in
+# $T/NAME.log, make's status in $T/NAME.rc
+run_study() {
+    make --no-print-directory -s -C "$top/examples/$1" QUICK=1 OUT="$T/$1" BIN="$bin" > "$T/$1.log" 2>&1
+    echo $? > "$T/$1.rc"
+}
+# two studies at a time: pvcouple, most of the time, runs on one core
+t0=$SECONDS
+for s in $STUDIES; do
+    [ "$(jobs -rp | wc -l)" -lt 2 ] || wait -n
+    run_study "$s" &
+done
+wait
+echo "# test_examples: the six quick studies took $((SECONDS - t0)) s" >&2
+
+# study NAME: the study finished (make's status 0)
+study() {
+    local st
+    st=$(cat "$T/$1.rc" 2>/dev/null)
+    if [ "$st" = 0 ]; then
+        pass "$1/runs"
+    else
+        fail "$1/runs" "make QUICK=1 exited ${st:-?}: $(tail -n 5 "$T/$1.log" | tr '\n' ' ' | head -c 400)"
+    fi
+}
+# png FILE: a PNG image that is not empty
+png() { [ -s "$1" ] && [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]; }
+
+# ---- fig5: the paper's Figure 5 case, 250 km/h (quick: 132.6 / 132.0 mm/s;
+# full: 135.0 / 134.3 mm/s, the paper's 135 mm/s)
+study fig5
+d=$T/fig5
+check fig5/picture png "$d/fig5.png"
+vp=$(field "$d/peaks.txt" '$1 == "vz" && $2 == "y0:z0" && $5 == "permeable"' 7)
+vi=$(field "$d/peaks.txt" '$1 == "vz" && $2 == "y0:z0" && $5 == "impermeable"' 7)
+check fig5/peak-velocity-permeable between "$vp" 0.125 0.140
+# the cases within 3 % (the paper: the permeable twice the impermeable)
+check fig5/impermeable-over-permeable between "$(calc 'i / p' i="$vi" p="$vp")" 0.97 1.03
+check fig5/spectral-peaks-numeric numeric "$d/spectral-peaks.txt" 5
+# the largest spectral peak (8.25 Hz), near 3 V / 24.775 m, the car length's third harmonic
+fpk=$(awk '!/^#/ && NF { if ($2 > m) { m = $2; f = $1 } } END { print f }' "$d/spectral-peaks.txt")
+check fig5/largest-spectral-peak between "$fpk" 7.9 8.6
+
+# ---- speed-sweep: the critical speed (quick: 170, 200, 240 km/h; the
+# largest displacement at 208 km/h after the parabola; full: 200.1 km/h)
+study speed-sweep
+d=$T/speed-sweep
+check speed-sweep/picture png "$d/sweep.png"
+check speed-sweep/shear-speed near "$(field "$d/waves.txt" '$1 == "Vs"' 2)" 57.4801 1e-3
+check speed-sweep/rayleigh-speed near "$(field "$d/waves.txt" '$1 == "cR_undrained"' 2)" 54.907 1e-3
+check speed-sweep/three-speeds numeric "$d/sweep-uz.txt" 3
+vc=$(field "$d/crit.txt" '$1 == "uz" && $2 == "permeable" && $3 == "largest"' 5)
+check speed-sweep/critical-speed between "$vc" 190 215
+check speed-sweep/critical-speed-inside test "$(row "$d/crit.txt" '$1 == "uz" && $2 == "permeable" && $3 == "largest"' | awk '{ print $NF }')" = inside
+u200=$(field "$d/sweep-uz.txt" '$1 > 55.5 && $1 < 55.6' 2)
+check speed-sweep/largest-at-200 gt "$u200" "$(field "$d/sweep-uz.txt" '$1 > 47.2 && $1 < 47.3' 2)" \
+    "$(field "$d/sweep-uz.txt" '$1 > 66.6 && $1 < 66.7' 2)"
+check speed-sweep/displacement-at-200 between "$u200" 8.2e-3 8.9e-3 # 8.54 mm (full: 8.53 mm)
+
+# ---- harmonic-doppler: f0 = 20 Hz at 70 km/h, one 152 kN axle (quick:
+# 99.3 % of the energy in the band 14.77-30.97 Hz, the spectral peak at
+# 16.5 Hz, 25.1 Hz heard ahead and 16.4 Hz behind)
+study harmonic-doppler
+d=$T/harmonic-doppler
+check harmonic-doppler/picture png "$d/doppler.png"
+b() { field "$d/band.txt" '$1 == "permeable"' "$1"; }
+check harmonic-doppler/band-low near "$(b 5)" 14.769 0.01
+check harmonic-doppler/band-high near "$(b 6)" 30.966 0.01
+check harmonic-doppler/energy-in-band between "$(b 7)" 0.95 1
+check harmonic-doppler/peak-in-band between "$(b 8)" "$(b 5)" "$(b 6)"
+check harmonic-doppler/higher-ahead between "$(b 9)" 21 31
+check harmonic-doppler/lower-behind between "$(b 10)" 14.7 19
+
+# ---- pore-pressure-depth: 70 km/h (quick: permeable 1.41 kPa at 2 m,
+# impermeable 3.90 kPa at the surface; full: 1.47 kPa at 1.5 m, 4.28 kPa)
+study pore-pressure-depth
+d=$T/pore-pressure-depth
+check pore-pressure-depth/picture png "$d/depth.png"
+check pore-pressure-depth/depth-table numeric <(grep -v '^#' "$d/depth.txt") 9
+pm=$(field "$d/maxima.txt" '$1 == "permeable"' 2)
+im=$(field "$d/maxima.txt" '$1 == "impermeable"' 2)
+check pore-pressure-depth/permeable-maximum between "$pm" 1300 1550
+check pore-pressure-depth/permeable-maximum-below-surface between "$(field "$d/maxima.txt" '$1 == "permeable"' 3)" 0.9 3.1
+check pore-pressure-depth/drained-surface lt "$(field "$d/maxima.txt" '$1 == "permeable"' 4)" "$(calc '1e-9 * m' m="$pm")"
+check pore-pressure-depth/impermeable-maximum-at-surface near "$(field "$d/maxima.txt" '$1 == "impermeable"' 3)" 0 0
+check pore-pressure-depth/impermeable-over-permeable between "$(calc 'i / p' i="$im" p="$pm")" 2.5 3.1
+
+# ---- custom-train: the freight train of freight.train against paper5 at
+# 100 km/h (quick: 57.37 against 35.20 mm/s under the track, ratio 1.63)
+study custom-train
+d=$T/custom-train
+check custom-train/picture png "$d/trains.png"
+check custom-train/train-file-read has "$d/train.txt" "# 20 axles, 76.7 m first to last, total 4400 kN"
+ct() { field "$d/compare.txt" "\$1 == \"$1\"" "$2"; }
+check custom-train/peak-velocity between "$(ct train 6)" 54 61
+check custom-train/ratio-under-track between "$(calc 'a / b' a="$(ct train 6)" b="$(ct ref 6)")" 1.5 1.75
+check custom-train/ratio-beside between "$(calc 'a / b' a="$(ct train 7)" b="$(ct ref 7)")" 1.7 2.1
+
+# ---- custom-soil: soil.par (mu = 20 MPa, rho = 1950 kg/m^3, b = 1e9) against
+# the paper's soil at 250 km/h (quick: 44.7 against 132.6 mm/s)
+study custom-soil
+d=$T/custom-soil
+check custom-soil/picture png "$d/soils.png"
+check custom-soil/shear-speed near "$(field "$d/waves-custom.txt" '$1 == "Vs"' 2)" 101.274 1e-3
+cs() { field "$d/compare.txt" "\$1 == \"$1\"" "$2"; }
+check custom-soil/subsonic lt "$(cs custom 4)" 0.8
+check custom-soil/supersonic-reference gt "$(cs ref 4)" 1.2
+check custom-soil/velocity-ratio between "$(calc 'a / b' a="$(cs custom 5)" b="$(cs ref 5)")" 0.28 0.4
+# the less permeable soil: its surface acts as sealed (the cases within 10 %);
+# the paper's soil: the sealed surface doubles the pore pressure at 1 m
+check custom-soil/low-permeability-cases-alike between "$(calc 'a / b' a="$(cs custom 7)" b="$(cs custom 8)")" 0.9 1.1
+check custom-soil/reference-sealed-doubles between "$(calc 'b / a' a="$(cs ref 7)" b="$(cs ref 8)")" 1.7 2.3
+
+# ---- the studies' README.md files, the docs/ pages they name, and their links
+for s in $STUDIES; do
+    check "$s/readme" test -s "$top/examples/$s/README.md"
+done
+n=$(ls -d "$top"/examples/*/Makefile | wc -l)
+check every-study-tested test "$n" -eq 6
+(cd "$top" && grep -IonE 'docs/[A-Za-z0-9_./-]+' -r examples --include='*.md' --include='*.par' \
+    --include='*.train' --include='Makefile' --include='*.mk' --include='*.gp' --include='*.awk') |
+    awk '{ i = index($0, "docs/"); p = substr($0, i); sub(/[.]+$/, "", p); print substr($0, 1, i - 2) "\t" p }' > docrefs.txt
+m=$(while IFS=$'\t' read -r w p; do [ -e "$top/$p" ] || printf ' %s (named in %s)' "$p" "$w"; done < docrefs.txt)
+[ "$(wc -l < docrefs.txt)" -gt 10 ] && [ -z "$m" ] && pass docs-paths-exist || fail docs-paths-exist "missing:$m"
+# relative links between the README files: [text](dir/README.md)
+(cd "$top/examples" && grep -onE '\]\([^):#]+\.md' README.md */README.md) | sed -E 's/:[0-9]+:\]\(/\t/' > links.txt
+m=$(while IFS=$'\t' read -r w p; do [ -e "$top/examples/$(dirname "$w")/$p" ] || printf ' %s (in %s)' "$p" "$w"; done < links.txt)
+[ -s links.txt ] && [ -z "$m" ] && pass readme-links-exist || fail readme-links-exist "missing:$m"
