@@ -63,7 +63,7 @@ BENCHES   := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 VERSION_H := $(B)/pv_version.h
 VERSION_OBJ := $(patsubst %.c,$(B)/%.o,$(shell grep -l PV_VERSION /dev/null $(LIB_SRC) $(TOOL_SRC) $(TEST_SRC) $(BENCH_SRC) 2>/dev/null))
 
-.PHONY: all tools tests check check-sanitize bench demo paper fuzz install clean version FORCE
+.PHONY: all tools tests check check-sanitize bench demo paper examples examples-quick fuzz install clean version FORCE
 .DELETE_ON_ERROR:
 
 # bin/ holds copies of the release tools; install -C -m 755 copies only what
@@ -130,6 +130,10 @@ demo: all
 
 paper: all
 	@$(MAKE) --no-print-directory -f pipelines/paper.mk
+
+# the worked studies of examples/ (examples/README.md), each into its out/ (QUICK=1: out-quick/)
+examples examples-quick: all
+	@for d in examples/*/Makefile; do $(MAKE) --no-print-directory -C $$(dirname $$d) $(if $(filter examples-quick,$@),QUICK=1) || exit 1; done
 
 fuzz:
 	@tests/fuzz/run.sh
