@@ -16,7 +16,7 @@ STUDIES="fig5 speed-sweep harmonic-doppler pore-pressure-depth custom-train cust
 # run_study NAME: runs examples/NAME with QUICK=1 into $T/NAME, its output in
 # $T/NAME.log, make's status in $T/NAME.rc
 run_study() {
-    make --no-print-directory -s -C "$top/examples/$1" QUICK=1 OUT="$T/$1" BIN="$bin" > "$T/$1.log" 2>&1
+    env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make --no-print-directory -s -C "$top/examples/$1" QUICK=1 OUT="$T/$1" BIN="$bin" > "$T/$1.log" 2>&1
     echo $? > "$T/$1.rc"
 }
 # two studies at a time: pvcouple, most of the time, runs on one core
