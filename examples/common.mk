@@ -43,3 +43,45 @@ clean:
 # them: a two-q run gives the soil's metadata.
 waves_cmd = $(BIN)/pvkernel $(1) speed=100km/h nq=2 modes=1 accuracy=1 hydraulic=permeable threads=1 | \
     $(BIN)/pvinfo stats=n | awk -F= -f $(EXAMPLES)/waves.awk
+
+# One case of the chain from the study's kernel.par and couple.par: a study
+# that runs one case sets ONE_CASE := 1 before including this file and gets
+# the ground and coupled streams and the v_z tables under the centre line
+# (vz-CASE.txt from its history.pv, spec-CASE.txt from its spectrum.pv).
+ifdef ONE_CASE
+$(OUT)/ground.pv: $(HERE)/kernel.par $(if $(Q),$(HERE)/quick.par)
+	@mkdir -p $(@D)
+	$(BIN)/pvkernel par=$(HERE)/kernel.par $(QPAR) threads=$(THREADS) > $@.tmp
+	mv $@.tmp $@
+
+$(OUT)/coupled.pv: $(OUT)/ground.pv $(HERE)/couple.par
+	$(BIN)/pvcouple par=$(HERE)/couple.par $< > $@.tmp
+	mv $@.tmp $@
+
+$(OUT)/vz-%.txt: $(OUT)/history.pv
+	$(BIN)/pvdump select=component:vz,receiver:y0:z0,hydraulic:$* $< > $@.tmp
+	mv $@.tmp $@
+
+$(OUT)/spec-%.txt: $(OUT)/spectrum.pv
+	$(BIN)/pvdump polar=y select=component:vz,receiver:y0:z0,hydraulic:$* $< > $@.tmp
+	mv $@.tmp $@
+endif
+
+# The v_z history and spectrum of that case under the train (TRAIN, FORCE,
+# PAD): a study sets VZ_CASE := 1 as well.
+ifdef VZ_CASE
+$(OUT)/loaded.pv: $(OUT)/coupled.pv
+	$(BIN)/pvload train=$(TRAIN) $(if $(FORCE),force=$(FORCE)) $< > $@.tmp
+	mv $@.tmp $@
+
+# pad=PAD interpolates the history finer, so that no peak falls between
+# samples; for a harmonic load it is the response to F cos(2 pi f0 t)
+$(OUT)/history.pv: $(OUT)/loaded.pv
+	$(BIN)/pvifft components=vz kind=history pad=$(PAD) $< > $@.tmp
+	mv $@.tmp $@
+
+# the receiver spectrum: w = 2 pi f0 + q V, one-sided (f >= 0)
+$(OUT)/spectrum.pv: $(OUT)/loaded.pv
+	$(BIN)/pvifft components=vz kind=spectrum $< > $@.tmp
+	mv $@.tmp $@
+endif

@@ -8,6 +8,7 @@
 #   make QUICK=1       low resolution into out-quick/ (a few seconds)
 #   make TRAIN=mytrain.train REF=ice3   another train file, another reference
 HERE := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
+ONE_CASE := 1
 include $(HERE)/../common.mk
 TRAIN ?= $(HERE)/freight.train
 REF ?= paper5
@@ -23,15 +24,6 @@ all: $(OUT)/trains.png $(OUT)/compare.txt
 	@awk '$$1 == "train" { for (i = 6; i <= 9; i++) a[i] = $$i } $$1 == "ref" { for (i = 6; i <= 9; i++) b[i] = $$i } \
 	    END { printf "  train / ref: peak v_z %.3f (y = 0), %.3f (y = 10 m); KB_Fmax %.3f, %.3f\n", a[6] / b[6], a[7] / b[7], a[8] / b[8], a[9] / b[9] }' $(OUT)/compare.txt
 	@echo "  picture: $(OUT)/trains.png"
-
-$(OUT)/ground.pv: $(HERE)/kernel.par $(if $(Q),$(HERE)/quick.par)
-	@mkdir -p $(@D)
-	$(BIN)/pvkernel par=$(HERE)/kernel.par $(QPAR) threads=$(THREADS) > $@.tmp
-	mv $@.tmp $@
-
-$(OUT)/coupled.pv: $(OUT)/ground.pv $(HERE)/couple.par
-	$(BIN)/pvcouple par=$(HERE)/couple.par $< > $@.tmp
-	mv $@.tmp $@
 
 # the trains as pvload reads them (a file is checked line by line here)
 $(OUT)/train.txt: $(TRAIN_DEP)

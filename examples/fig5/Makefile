@@ -8,6 +8,8 @@
 #   make QUICK=1       low resolution into out-quick/ (a few seconds)
 #   make OUT=dir TRAIN=ice3 PAD=4    other variables
 HERE := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
+ONE_CASE := 1
+VZ_CASE := 1
 include $(HERE)/../common.mk
 TRAIN ?= paper5
 PAD ?= 8
@@ -20,38 +22,8 @@ all: $(OUT)/fig5.png $(OUT)/peaks.txt $(OUT)/spectral-peaks.txt
 	@awk '!/^#/ { printf "%s%.2f", n++ ? ", " : "  largest spectral peaks (permeable) [Hz]: ", $$1 } END { print "" }' $(OUT)/spectral-peaks.txt
 	@echo "  picture: $(OUT)/fig5.png"
 
-$(OUT)/ground.pv: $(HERE)/kernel.par $(if $(Q),$(HERE)/quick.par)
-	@mkdir -p $(@D)
-	$(BIN)/pvkernel par=$(HERE)/kernel.par $(QPAR) threads=$(THREADS) > $@.tmp
-	mv $@.tmp $@
-
-$(OUT)/coupled.pv: $(OUT)/ground.pv $(HERE)/couple.par
-	$(BIN)/pvcouple par=$(HERE)/couple.par $< > $@.tmp
-	mv $@.tmp $@
-
-$(OUT)/loaded.pv: $(OUT)/coupled.pv
-	$(BIN)/pvload train=$(TRAIN) $< > $@.tmp
-	mv $@.tmp $@
-
-# pad=8: the history interpolated 8 times finer, so that no peak falls between samples
-$(OUT)/history.pv: $(OUT)/loaded.pv
-	$(BIN)/pvifft components=vz kind=history pad=$(PAD) $< > $@.tmp
-	mv $@.tmp $@
-
-$(OUT)/spectrum.pv: $(OUT)/loaded.pv
-	$(BIN)/pvifft components=vz kind=spectrum $< > $@.tmp
-	mv $@.tmp $@
-
 $(OUT)/peaks.txt: $(OUT)/history.pv
 	$(BIN)/pvstat measure=summary format=text $< > $@.tmp
-	mv $@.tmp $@
-
-$(OUT)/vz-%.txt: $(OUT)/history.pv
-	$(BIN)/pvdump select=component:vz,receiver:y0:z0,hydraulic:$* $< > $@.tmp
-	mv $@.tmp $@
-
-$(OUT)/spec-%.txt: $(OUT)/spectrum.pv
-	$(BIN)/pvdump polar=y select=component:vz,receiver:y0:z0,hydraulic:$* $< > $@.tmp
 	mv $@.tmp $@
 
 # The five largest local maxima of |v_z(f)| below FMAX (permeable case), by frequency

@@ -7,6 +7,8 @@
 #   make QUICK=1       low resolution into out-quick/ (a few seconds)
 #   make TRAIN=paper5 FORCE=   the paper's train instead of one 152 kN axle
 HERE := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
+ONE_CASE := 1
+VZ_CASE := 1
 include $(HERE)/../common.mk
 TRAIN ?= single
 FORCE ?= 152kN
@@ -22,37 +24,6 @@ all: $(OUT)/doppler.png $(OUT)/band.txt
 	@awk '!/^#/ { printf "  %-11s f0 = %g Hz, V = %.2f m/s, c_R = %.2f m/s: band f0/(1+V/c_R) = %.2f to f0/(1-V/c_R) = %s Hz\n", $$1, $$2, $$3, $$4, $$5, $$6 == "inf" ? "inf" : sprintf("%.2f", $$6); \
 	    printf "  %-11s %.1f %% of the energy of |v_z(f)|^2 in the band, spectral peak %.2f Hz; heard ahead %.1f Hz, behind %.1f Hz; peak v_z %.2f mm/s\n", "", 100 * $$7, $$8, $$9, $$10, 1000 * $$11 }' $(OUT)/band.txt
 	@echo "  picture: $(OUT)/doppler.png"
-
-$(OUT)/ground.pv: $(HERE)/kernel.par $(if $(Q),$(HERE)/quick.par)
-	@mkdir -p $(@D)
-	$(BIN)/pvkernel par=$(HERE)/kernel.par $(QPAR) threads=$(THREADS) > $@.tmp
-	mv $@.tmp $@
-
-$(OUT)/coupled.pv: $(OUT)/ground.pv $(HERE)/couple.par
-	$(BIN)/pvcouple par=$(HERE)/couple.par $< > $@.tmp
-	mv $@.tmp $@
-
-$(OUT)/loaded.pv: $(OUT)/coupled.pv
-	$(BIN)/pvload train=$(TRAIN) $(if $(FORCE),force=$(FORCE)) $< > $@.tmp
-	mv $@.tmp $@
-
-# for a harmonic load the history is the response to F cos(2 pi f0 t) (ifft.real_part)
-$(OUT)/history.pv: $(OUT)/loaded.pv
-	$(BIN)/pvifft components=vz kind=history pad=$(PAD) $< > $@.tmp
-	mv $@.tmp $@
-
-# the receiver spectrum: w = 2 pi f0 + q V, one-sided (f >= 0)
-$(OUT)/spectrum.pv: $(OUT)/loaded.pv
-	$(BIN)/pvifft components=vz kind=spectrum $< > $@.tmp
-	mv $@.tmp $@
-
-$(OUT)/vz-%.txt: $(OUT)/history.pv
-	$(BIN)/pvdump select=component:vz,receiver:y0:z0,hydraulic:$* $< > $@.tmp
-	mv $@.tmp $@
-
-$(OUT)/spec-%.txt: $(OUT)/spectrum.pv
-	$(BIN)/pvdump polar=y select=component:vz,receiver:y0:z0,hydraulic:$* $< > $@.tmp
-	mv $@.tmp $@
 
 $(OUT)/waves.txt: $(HERE)/kernel.par
 	@mkdir -p $(@D)

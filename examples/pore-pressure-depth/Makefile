@@ -6,6 +6,7 @@
 #   make               full resolution into out/ (about 1 min on two cores)
 #   make QUICK=1       low resolution into out-quick/ (a few seconds)
 HERE := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
+ONE_CASE := 1
 include $(HERE)/../common.mk
 TRAIN ?= paper5
 PAD ?= 4
@@ -15,15 +16,6 @@ all: $(OUT)/depth.png $(OUT)/maxima.txt
 	@awk '!/^#/ { printf "  %-16s largest %6.3f kPa at z = %4g m; %6.3f kPa at the surface, %6.3f kPa at z = %g m\n", $$1, $$2 / 1000, $$3, $$4 / 1000, $$5 / 1000, $$6 }' $(OUT)/maxima.txt
 	@awk '$$1 == "permeable" { p = $$2 } $$1 == "impermeable" { i = $$2 } END { printf "  impermeable / permeable largest values: %.2f\n", i / p }' $(OUT)/maxima.txt
 	@echo "  picture: $(OUT)/depth.png"
-
-$(OUT)/ground.pv: $(HERE)/kernel.par $(if $(Q),$(HERE)/quick.par)
-	@mkdir -p $(@D)
-	$(BIN)/pvkernel par=$(HERE)/kernel.par $(QPAR) threads=$(THREADS) > $@.tmp
-	mv $@.tmp $@
-
-$(OUT)/coupled.pv: $(OUT)/ground.pv $(HERE)/couple.par
-	$(BIN)/pvcouple par=$(HERE)/couple.par $< > $@.tmp
-	mv $@.tmp $@
 
 # pvifft warns that the pore pressure deep under the sealed surface has not
 # decayed at the window's edges: consolidation, slower than the passage (README.md)
