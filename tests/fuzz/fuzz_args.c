@@ -70,13 +70,16 @@ static void args_remove_par(void)
         unlink(args_par_path);
 }
 
-/* The temporary par= file, created once per process. */
+/* The temporary par= file, created once per process: in TMPDIR, else in
+ * /dev/shm (rewriting a file on a disk costs more than the parsing), else
+ * in /tmp. */
 static const char *args_par_file(void)
 {
     if (!args_par_path[0]) {
         const char *dir = getenv("TMPDIR");
-        snprintf(args_par_path, sizeof args_par_path, "%s/pvfuzz_par_XXXXXX",
-                 dir && *dir && strlen(dir) < 32 ? dir : "/tmp");
+        if (!dir || !*dir || strlen(dir) >= 32)
+            dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+        snprintf(args_par_path, sizeof args_par_path, "%s/pvfuzz_par_XXXXXX", dir);
         int fd = mkstemp(args_par_path);
         if (fd < 0)
             abort();
@@ -255,15 +258,25 @@ static int args_same(const pv_args *a, const pv_args *b)
 }
 
 /* The summary parses back to the same values, unless a value holds a
- * newline or carriage return (the summary shows them as blanks). */
+ * newline or carriage return (the summary shows them as blanks). Lists of
+ * more than ARGS_SUMMARY_VALUES values are left out: the summary writes each
+ * value in its shortest exact form, some microseconds a value, and a list
+ * can hold a million (found as a 10 s timeout with freqs=5:6:944445). */
+#define ARGS_SUMMARY_VALUES 10000
 static void args_check_summary(const pv_args *a)
 {
-    const char *sum = pv_args_summary(a);
+    size_t values = 0;
     for (size_t i = 0; i < ARGS_NPARAMS; i++) {
         const char *s = pv_get_string(a, args_params[i].name);
         if (s && strpbrk(s, "\r\n"))
             return;
+        const double *v;
+        if (args_params[i].type == PV_P_LIST)
+            values += pv_get_list(a, args_params[i].name, &v);
     }
+    if (values > ARGS_SUMMARY_VALUES)
+        return;
+    const char *sum = pv_args_summary(a);
     for (size_t i = 0; i < pv_args_nfiles(a); i++)
         if (strpbrk(pv_args_file(a, i), "\r\n"))
             return;
@@ -303,15 +316,18 @@ static int pv_fuzz_args(const uint8_t *data, size_t size)
     if (args_par_safe(expanded, par) != 0 || args_par_safe(text, par) != 0) {
         pv_fuzz_why("args", "not parsed: par= names a path with '/'");
     } else {
-        /* the par= file: its text with par=@ expanded up to a NUL, the rest as it is */
-        char *ftext = args_expand(text, par);
-        size_t fl = strlen(ftext), tl = strlen(text);
-        FILE *fp = fopen(par, "wb");
-        if (!fp || fwrite(ftext, 1, fl, fp) != fl ||
-            (text_len > tl && fwrite(text + tl, 1, text_len - tl, fp) != text_len - tl) ||
-            fclose(fp) != 0)
-            abort();
-        free(ftext);
+        /* the par= file, when a word names it: its text with par=@ expanded up
+         * to a NUL, the rest as it is */
+        if (strstr(words, "par=@")) {
+            char *ftext = args_expand(text, par);
+            size_t fl = strlen(ftext), tl = strlen(text);
+            FILE *fp = fopen(par, "wb");
+            if (!fp || fwrite(ftext, 1, fl, fp) != fl ||
+                (text_len > tl && fwrite(text + tl, 1, text_len - tl, fp) != text_len - tl) ||
+                fclose(fp) != 0)
+                abort();
+            free(ftext);
+        }
         /* argv: one word per line */
         size_t nw = 1;
         for (const char *c = expanded; *c; c++)
