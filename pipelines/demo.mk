@@ -58,5 +58,5 @@ $(OUT)/spec-%.txt: $(OUT)/history.pv
 	mv $@.tmp $@
 
 $(OUT)/fig5.png: $(CASES:%=$(OUT)/vz-%.txt) $(CASES:%=$(OUT)/spec-%.txt) pipelines/fig5.gp
-	gnuplot -e "out='$@.tmp'; dir='$(OUT)'; speed='$(SPEED)'" pipelines/fig5.gp
+	gnuplot -e "out='$@.tmp'; dir='$(OUT)'; speed='$(SPEED)'; emb='$(EMB)'" pipelines/fig5.gp
 	mv $@.tmp $@

@@ -1,8 +1,8 @@
 # Figure 5: vertical velocity at the ground surface (y = 0, z = 0).
-# Called with out, dir and speed set (-e "out='...'; dir='...'; speed='...'").
+# Called with out, dir, speed and emb set (-e "out='...'; dir='...'; speed='...'; emb='...'").
 set terminal pngcairo size 1100,420 font ",10"
 set output out
-set multiplot layout 1,2 title sprintf("Vertical ground velocity under the centre line, %s, constant axle loads", speed)
+set multiplot layout 1,2 title sprintf("Vertical ground velocity under the centre line, %s, constant axle loads, embankment=%s", speed, emb)
 set grid
 set key top right
 set xlabel "t [s]"
