@@ -1,4 +1,6 @@
 #include "casemeta.h"
+#include "chainkeys.h"
+#include "limits.h"
 
 #include <errno.h>
 #include <math.h>
@@ -158,9 +160,14 @@ int pv_meta_get_case(const pv_meta *m, pv_ground_case *gc, pv_receiver **rc, pv_
     memset(gc, 0, sizeof *gc);
     *rc = NULL;
     long M = 0, acc = 2;
-    if (need(m, "load.speed", &gc->V, err) || need(m, "load.omega", &gc->Omega, err) ||
+    if (need(m, PV_KEY_LOAD_SPEED, &gc->V, err) || need(m, PV_KEY_LOAD_OMEGA, &gc->Omega, err) ||
         need(m, "footprint.a", &gc->proj.a, err))
         return -1;
+    if (!(gc->V >= PV_SPEED_MIN && gc->V <= PV_SPEED_MAX))
+        return pv_fail(err, PV_ERR_FORMAT, "frame metadata load.speed = %g m/s is outside [%g, %g] m/s",
+                       gc->V, PV_SPEED_MIN, PV_SPEED_MAX);
+    if (!(gc->proj.a > 0))
+        return pv_fail(err, PV_ERR_FORMAT, "frame metadata footprint.a = %g m must be > 0", gc->proj.a);
     if (pv_meta_get_long(m, "footprint.modes", &M) || M < 1 || M > 4096)
         return pv_fail(err, PV_ERR_FORMAT, "frame metadata lacks a valid 'footprint.modes'");
     pv_meta_get_long(m, "footprint.accuracy", &acc);
@@ -169,7 +176,7 @@ int pv_meta_get_case(const pv_meta *m, pv_ground_case *gc, pv_receiver **rc, pv_
     const char *h = pv_meta_get(m, "hydraulic");
     if (!h) return pv_fail(err, PV_ERR_FORMAT, "frame metadata lacks 'hydraulic'");
     if (pv_parse_hydraulic_list(h, gc->hyd, &gc->nhyd, err)) {
-        err->cls = PV_ERR_FORMAT;
+        if (err) err->cls = PV_ERR_FORMAT;
         return -1;
     }
     if (pv_meta_get_soil(m, &gc->soil, err)) return -1;

@@ -398,8 +398,8 @@ int pv_frame_check_axes(const pv_frame *f, pv_err *err)
             continue;
         int i = key[strlen(key) - 1] - '0';
         if (i > k)
-            return pv_fail(err, PV_ERR_FORMAT, "metadata '%s' without n%d (axes must be 1..K)",
-                           key, i);
+            return pv_fail(err, PV_ERR_FORMAT, "metadata '%s' but no n%d (axes must be 1..K without gaps)",
+                           key, k + 1);
     }
     uint64_t prod = 1;
     char dims[256] = "";

@@ -164,3 +164,7 @@ run pvstat measure=bands short.pv
 expect bands-short-record 0
 pvinfo "$T/out" > bands.txt
 check bands-nan-declared has bands.txt "payload.nonfinite=NaN: band above the Nyquist frequency"
+
+# A case read from a stream is checked like a parameter: no zero speed.
+pvcat set=load.speed=0 k.pv > v0.pv
+STREAMING=1 refuse stream-speed-zero 3 "load.speed = 0 m/s is outside" pvcouple v0.pv

@@ -117,7 +117,7 @@ static void axes(void)
     CHECK("axes/bad-coords-inf", pv_frame_check_axes(&f, &err) != 0, "inf accepted");
     pv_meta_del(&f.meta, "coords3");
     pv_meta_del(&f.meta, "n2");
-    CHECK("axes/gap", pv_frame_check_axes(&f, &err) != 0 && strstr(err.msg, "without n"),
+    CHECK("axes/gap", pv_frame_check_axes(&f, &err) != 0 && strstr(err.msg, "but no n2"),
           "'%s'", err.msg);
     pv_frame_free(&f);
 
