@@ -482,32 +482,19 @@ int pv_frame_add_history_resolved(pv_frame *f, const char *tool, int argc, char 
             pv_meta_mark_failed(&f->meta, "history.resolved");
             return -1;
         }
-        size_t m = 0;
-        for (const char *w = resolved; *w;) {
-            size_t l = strcspn(w, " ");
-            char *word = strndup(w, l);
-            if (!word) {
-                free(r);
-                pv_meta_mark_failed(&f->meta, "history.resolved");
-                return -1;
+        /* already quoted by pv_args_summary where needed: escape bytes only */
+        size_t m = 0, len = strlen(resolved);
+        for (size_t i = 0; i < len;) {
+            unsigned char ch = (unsigned char)resolved[i];
+            size_t seq = pv_utf8_seq((const unsigned char *)resolved + i, len - i);
+            if (ch < 0x20 || ch == 0x7F || seq == 0) {
+                m += (size_t)sprintf(r + m, "\\x%02X", ch);
+                i++;
+            } else {
+                memcpy(r + m, resolved + i, seq);
+                m += seq;
+                i += seq;
             }
-            /* already quoted by pv_args_summary where needed: escape bytes only */
-            for (size_t i = 0; i < l;) {
-                unsigned char ch = (unsigned char)word[i];
-                size_t seq = pv_utf8_seq((const unsigned char *)word + i, l - i);
-                if (ch < 0x20 || ch == 0x7F || seq == 0) {
-                    m += (size_t)sprintf(r + m, "\\x%02X", ch);
-                    i++;
-                } else {
-                    memcpy(r + m, word + i, seq);
-                    m += seq;
-                    i += seq;
-                }
-            }
-            free(word);
-            w += l;
-            if (*w == ' ')
-                r[m++] = *w++;
         }
         r[m] = '\0';
         rc |= pv_meta_add(&f->meta, "history.resolved", "%s %s", tool, r);
