@@ -296,7 +296,8 @@ static void couple_q(stream *S, const pv_args *a, pv_frame *fc, pv_frame *fr, pv
                      const char *what)
 {
     pv_err err = {0};
-    if (pv_qtrack_add(track, &fc->meta, what, NULL, &err)) pv_tool_die(&tool, &err);
+    pv_qframe qf;
+    if (pv_qtrack_add(track, &fc->meta, what, &qf, &err)) pv_tool_die(&tool, &err);
     if (pv_case_fingerprint(&fr->meta) != pv_case_fingerprint(&fc->meta))
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: the receivers frame after it describes another case", what);
     pv_ground_case gc;
@@ -305,8 +306,6 @@ static void couple_q(stream *S, const pv_args *a, pv_frame *fc, pv_frame *fr, pv
     if (!S->plan) start_stream(S, a, &gc, rcs);
     else free(rcs);
     check_frames(S, &gc, fc, fr, what);
-    pv_qframe qf;
-    if (pv_meta_get_qframe(&fc->meta, &qf, &err)) pv_tool_die(&tool, &err);
     pv_frame fo;
     if (pv_frame_init(&fo, PV_KIND_COUPLED, PV_C128, 4 * (S->nr + 2) * S->nh, &err)) pv_tool_die(&tool, &err);
     double fz[PV_HYD_COUNT], rcq[PV_HYD_COUNT];

@@ -96,10 +96,10 @@ static void read_info(const pv_frame *f, const char *name, long k, pv_qtrack *tr
         fail_at(name, k, "loaded frames are complex128", NULL);
     if (pv_chain_axes_get(f, in_axes, what, &fi->ca, &err))
         pv_tool_die(&tool, &err);
-    if (pv_qtrack_add(track, &f->meta, what, &fi->qi, &err))
-        pv_tool_die(&tool, &err);
     pv_qframe qf;
-    pv_meta_get_qframe(&f->meta, &qf, &err); /* pv_qtrack_add has checked it */
+    if (pv_qtrack_add(track, &f->meta, what, &qf, &err))
+        pv_tool_die(&tool, &err);
+    fi->qi = qf.index;
     fi->q = qf.q;
     fi->dq = qf.dq;
     if (pv_meta_get_double(&f->meta, PV_KEY_LOAD_SPEED, &fi->V))

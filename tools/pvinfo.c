@@ -39,7 +39,7 @@ typedef struct {
 /* The q frames of one stream, per case and part (a ground stream has a
  * compliance and a receivers frame per q). */
 typedef struct {
-    uint64_t key, fp;
+    uint64_t fp;
     char part[32];
     pv_qtrack t;
 } qgroup;
@@ -49,14 +49,6 @@ typedef struct {
     size_t n;
 } qgroups;
 
-static uint64_t part_key(uint64_t fp, const char *part)
-{
-    uint64_t h = fp;
-    for (const char *c = part; *c; c++)
-        h = (h ^ (unsigned char)*c) * 0x100000001b3ULL;
-    return h;
-}
-
 /* Records a q frame; a frame that breaks its group (duplicate, out of its
  * shard) is reported as a problem. */
 static void track_q(qgroups *qs, const pv_frame *f, const char *name, uint64_t index, totals *tot)
@@ -65,14 +57,13 @@ static void track_q(qgroups *qs, const pv_frame *f, const char *name, uint64_t i
         return;
     const char *part = pv_meta_get(&f->meta, "part");
     part = part ? part : "";
-    uint64_t fp = pv_case_fingerprint(&f->meta), key = part_key(fp, part);
+    uint64_t fp = pv_case_fingerprint(&f->meta);
     size_t i = 0;
-    while (i < qs->n && qs->g[i].key != key)
+    while (i < qs->n && !(qs->g[i].fp == fp && strncmp(qs->g[i].part, part, sizeof qs->g[i].part - 1) == 0))
         i++;
     if (i == qs->n) {
         qs->g = pv_tool_realloc(&tool, qs->g, qs->n + 1, sizeof *qs->g);
         qgroup *g = &qs->g[qs->n++];
-        g->key = key;
         g->fp = fp;
         snprintf(g->part, sizeof g->part, "%s", part);
         pv_qtrack_init(&g->t, name);

@@ -321,12 +321,13 @@ static double lockstep_q(reference *ref, input *in, size_t nin, long frame_no, d
     double q0 = 0;
     for (size_t i = 0; i < nin; i++) {
         check_frame(ref, &in[i], frame_no, first);
-        long qi;
         char what[300];
         snprintf(what, sizeof what, "%s frame %ld", in[i].name, frame_no);
-        if (pv_qtrack_add(&in[i].track, &in[i].f.meta, what, &qi, &err))
+        pv_qframe qf;
+        if (pv_qtrack_add(&in[i].track, &in[i].f.meta, what, &qf, &err))
             pv_tool_die(&tool, &err);
-        double q = need_num(&in[i].f, PV_KEY_Q, what);
+        long qi = qf.index;
+        double q = qf.q;
         if (i == 0) {
             if (qi <= ref->last_index)
                 pv_tool_fail(&tool, PV_ERR_FORMAT,

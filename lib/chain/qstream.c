@@ -137,7 +137,7 @@ int pv_meta_get_qframe(const pv_meta *m, pv_qframe *f, pv_err *err)
     return 0;
 }
 
-int pv_qtrack_add(pv_qtrack *t, const pv_meta *m, const char *what, long *qindex, pv_err *err)
+int pv_qtrack_add(pv_qtrack *t, const pv_meta *m, const char *what, pv_qframe *out, pv_err *err)
 {
     pv_qframe qf;
     pv_err e = {0};
@@ -178,8 +178,8 @@ int pv_qtrack_add(pv_qtrack *t, const pv_meta *m, const char *what, long *qindex
     set_bit(t->seen, qi);
     t->shard_seen[k] = 1;
     t->frames++;
-    if (qindex)
-        *qindex = qi;
+    if (out)
+        *out = qf;
     return 0;
 }
 

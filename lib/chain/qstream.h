@@ -58,8 +58,8 @@ typedef struct {
 void pv_qtrack_init(pv_qtrack *t, const char *name);
 /* Records one q frame: checks its case against the first frame's, q.count,
  * q.shard and q.index (in range, not seen before). what names the frame in
- * messages. *qindex receives its q.index. */
-int pv_qtrack_add(pv_qtrack *t, const pv_meta *m, const char *what, long *qindex, pv_err *err);
+ * messages. *qf (may be NULL) receives what the frame says of its q. */
+int pv_qtrack_add(pv_qtrack *t, const pv_meta *m, const char *what, pv_qframe *qf, pv_err *err);
 /* At the end of the stream: every shard present is complete; need_all: every
  * q of the grid is present. */
 int pv_qtrack_finish(const pv_qtrack *t, int need_all, pv_err *err);
