@@ -1,6 +1,7 @@
 #include "ground.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 #include "limits.h"
 
@@ -46,14 +47,20 @@ int pv_ground_at(const pv_ground_case *gc, double q, double complex *C, double c
     pv_quad Q; /* the footprint's nodes; receivers off it build their own */
     if (pv_quad_build(&Q, &hf, q, 0.0, &gc->proj, err)) return -1;
     if (nodes) *nodes = Q.n;
-    size_t N = pv_proj_size(gc->proj.M);
     int rc = 0;
-    if (C) rc = pv_project_compliance(&hf, gc->nhyd, gc->hyd, q, &Q, &gc->proj, C, err);
-    for (int h = 0; h < gc->nhyd && !rc; h++) {
-        if (R && gc->nr)
-            rc = pv_project_receivers(&hf, gc->hyd[h], q, &Q, &gc->proj, gc->nr, gc->rc,
-                                      R + (size_t)h * gc->nr * 4 * N, err);
+    /* surface receivers on the footprint's nodes reuse the compliance's G */
+    int keep = 0;
+    for (size_t r = 0; r < gc->nr; r++) keep |= gc->rc[r].z == 0.0 && fabs(gc->rc[r].y) <= gc->proj.a;
+    double complex(*Gkeep)[4][4] = NULL;
+    if (C && R && keep && !(Gkeep = malloc(Q.n * (size_t)gc->nhyd * sizeof *Gkeep))) {
+        pv_quad_free(&Q);
+        return pv_fail(err, PV_ERR_RUNTIME, "out of memory keeping G at %zu nodes", Q.n);
     }
+    if (C) rc = pv_project_compliance_keep(&hf, gc->nhyd, gc->hyd, q, &Q, &gc->proj, C, Gkeep, err);
+    if (!rc && R && gc->nr)
+        rc = pv_project_receivers_cases(&hf, gc->nhyd, gc->hyd, q, &Q, &gc->proj, gc->nr, gc->rc,
+                                        (const double complex(*)[4][4])Gkeep, R, err);
+    free(Gkeep);
     pv_quad_free(&Q);
     return rc;
 }

@@ -165,7 +165,7 @@ static void build_basis(const pv_hs_freq *hf, double k, psv_basis *b)
     D1->dpdz = -g1 * Pi1;
 
     /* A difference column only where its two waves are nearly alike. */
-    b->bd1 = cabs(b->dg13) < 0.5 * fmax(cabs(g1), cabs(g3));
+    b->bd1 = pv_cabs2(b->dg13) < 0.25 * fmax(pv_cabs2(g1), pv_cabs2(g3));
     if (hf->elastic) {
         memset(D2, 0, sizeof *D2);
         b->bd2 = 0;
@@ -195,7 +195,7 @@ static void build_basis(const pv_hs_freq *hf, double k, psv_basis *b)
     D2->tzz = -hf->theta * dPi;
     D2->wz = -(g2 * dPi + dg21 * Pi1) / bet + hf->theta * dg21;
     D2->dpdz = -(g2 * dPi + dg21 * Pi1);
-    b->bd2 = cabs(dg21) < 0.5 * fmax(cabs(g1), cabs(g2));
+    b->bd2 = pv_cabs2(dg21) < 0.25 * fmax(pv_cabs2(g1), pv_cabs2(g2));
 }
 
 static double complex hyd_row(const column *c, pv_hydraulic hyd)
@@ -213,7 +213,7 @@ static void solve_small(int n, double complex A[3][3], double complex R[3][3])
 {
     for (int i = 0; i < n; i++) {
         double s = 0;
-        for (int j = 0; j < n; j++) s = fmax(s, cabs(A[i][j]));
+        for (int j = 0; j < n; j++) s = fmax(s, pv_cabs1(A[i][j]));
         if (s > 0)
             for (int j = 0; j < n; j++) {
                 A[i][j] /= s;
@@ -223,15 +223,17 @@ static void solve_small(int n, double complex A[3][3], double complex R[3][3])
     for (int c = 0; c < n; c++) {
         int piv = c;
         for (int i = c + 1; i < n; i++)
-            if (cabs(A[i][c]) > cabs(A[piv][c])) piv = i;
+            if (pv_cabs1(A[i][c]) > pv_cabs1(A[piv][c])) piv = i;
         if (piv != c)
             for (int j = 0; j < n; j++) {
                 double complex t = A[c][j]; A[c][j] = A[piv][j]; A[piv][j] = t;
                 t = R[c][j]; R[c][j] = R[piv][j]; R[piv][j] = t;
             }
+        double complex inv = 1.0 / A[c][c];
+        A[c][c] = inv; /* kept as its reciprocal for the back substitution */
         for (int i = c + 1; i < n; i++) {
-            double complex f = A[i][c] / A[c][c];
-            for (int j = c; j < n; j++) A[i][j] -= f * A[c][j];
+            double complex f = A[i][c] * inv;
+            for (int j = c + 1; j < n; j++) A[i][j] -= f * A[c][j];
             for (int j = 0; j < n; j++) R[i][j] -= f * R[c][j];
         }
     }
@@ -239,7 +241,7 @@ static void solve_small(int n, double complex A[3][3], double complex R[3][3])
         for (int j = 0; j < n; j++) {
             double complex v = R[c][j];
             for (int i = c + 1; i < n; i++) v -= A[c][i] * R[i][j];
-            R[c][j] = v / A[c][c];
+            R[c][j] = v * A[c][c];
         }
 }
 
@@ -268,8 +270,8 @@ static void eval_response(const psv_basis *b, int n, const double complex x[3], 
      *   a2 = x2, a1 = x1 - (bd2 && !d21) x2,
      *   aS = xS - (bd1 && !d13) x1 - (d13 && bd2 && !d21) x2,
      * so a subtraction only happens where the depth has separated the waves. */
-    int d13 = b->bd1 && cabs(b->dg13 * z) < 1.0;
-    int d21 = n == 3 && b->bd2 && cabs(b->dg21 * z) < 1.0;
+    int d13 = b->bd1 && pv_cabs2(b->dg13) * z * z < 1.0;
+    int d21 = n == 3 && b->bd2 && pv_cabs2(b->dg21) * z * z < 1.0;
     int sep21 = n == 3 && b->bd2 && !d21, sep13 = b->bd1 && !d13;
     double complex xs = x[0], x1 = x[1], x2 = n == 3 ? x[2] : 0;
     double complex a1 = sep21 ? x1 - x2 : x1;

@@ -160,6 +160,13 @@ static inline size_t idx(int M, int c, int m) { return (size_t)c * M + m; }
 int pv_project_compliance(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                           const pv_quad *Q, const pv_proj_opts *o, double complex *Cout, pv_err *err)
 {
+    return pv_project_compliance_keep(hf, nhyd, hyd, q, Q, o, Cout, NULL, err);
+}
+
+int pv_project_compliance_keep(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+                               const pv_quad *Q, const pv_proj_opts *o, double complex *Cout,
+                               double complex (*Gkeep)[4][4], pv_err *err)
+{
     const int M = o->M;
     const size_t N = Q->n, NN = pv_proj_size(M);
     const double a = o->a;
@@ -187,6 +194,7 @@ int pv_project_compliance(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hy
             pt[t] = p;
             ws2[t] = Q->w[n0 + t] / M_PI * s * s;
             pv_hs_green_cases(hf, nhyd, hyd, q, p, 0.0, Gf);
+            if (Gkeep) memcpy(Gkeep[(n0 + t) * (size_t)nhyd], Gf, (size_t)nhyd * sizeof *Gf);
             for (int h = 0; h < nhyd; h++) {
                 for (int c = 0; c < NE; c++) Ge[(size_t)t * ce + h * NE + c] = Gf[h][comp_i[even_c[c]]][comp_j[even_c[c]]];
                 for (int c = 0; c < NO; c++) Go[(size_t)t * co + h * NO + c] = Gf[h][comp_i[odd_c[c]]][comp_j[odd_c[c]]];
@@ -316,48 +324,108 @@ int pv_project_receivers(const pv_hs_freq *hf, pv_hydraulic hyd, double q, const
                          const pv_proj_opts *o, size_t nr, const pv_receiver *rc,
                          double complex *R, pv_err *err)
 {
+    return pv_project_receivers_cases(hf, 1, &hyd, q, Q, o, nr, rc, NULL, R, err);
+}
+
+/* s / D_m for m = 0 .. M-1 from one sin(p a): s / D_m = sin(p a) / ((p - p_m)(p + p_m)),
+ * with the sinc form (s_over_D) where p is within 1e-4 / a of p_m. */
+static void s_over_D_all(int M, double a, double p, double s, double *sm)
+{
+    sm[0] = 0.0; /* mode 0 goes through f_0 */
+    for (int m = 1; m < M; m++) {
+        double pm = m * M_PI / a, d = p - pm;
+        sm[m] = fabs(d * a) < 1e-4 ? s_over_D(m, a, p) : s / (d * (p + pm));
+    }
+}
+
+/* Per node t of a chunk: A[t][i][j][re, im] = w cos|i sin(p y) G_ij for
+ * j in (x, z) (16 reals) and for j = y (8 reals); F[t][m] = f_m(p),
+ * Gm[t][m] = i g_m(p) (real). The sums over nodes are then two real matrix
+ * products per case, R_ij(m) = sum_t A[t][i][j] F[t][m] (likewise for y). */
+int pv_project_receivers_cases(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+                               const pv_quad *Q, const pv_proj_opts *o, size_t nr,
+                               const pv_receiver *rc, const double complex (*Gkeep)[4][4],
+                               double complex *R, pv_err *err)
+{
     const int M = o->M;
     const size_t NN = pv_proj_size(M);
     const double a = o->a;
+    double *F = malloc((size_t)CHUNK * M * sizeof *F), *Gm = malloc((size_t)CHUNK * M * sizeof *Gm);
+    double *Axz = malloc((size_t)nhyd * CHUNK * 16 * sizeof *Axz);
+    double *Ay = malloc((size_t)nhyd * CHUNK * 8 * sizeof *Ay);
+    double *Oxz = malloc((size_t)16 * M * sizeof *Oxz), *Oy = malloc((size_t)8 * M * sizeof *Oy);
     double *sm = malloc((size_t)M * sizeof *sm);
-    if (!sm) return pv_fail(err, PV_ERR_RUNTIME, "out of memory in the receiver projection");
-    memset(R, 0, nr * 4 * NN * sizeof *R);
-    for (size_t r = 0; r < nr; r++) {
+    double complex (*Gc)[4][4] = malloc((size_t)nhyd * sizeof *Gc);
+    if (!F || !Gm || !Axz || !Ay || !Oxz || !Oy || !sm || !Gc) {
+        free(F); free(Gm); free(Axz); free(Ay); free(Oxz); free(Oy); free(sm); free(Gc);
+        return pv_fail(err, PV_ERR_RUNTIME, "out of memory in the receiver projection");
+    }
+    memset(R, 0, (size_t)nhyd * nr * 4 * NN * sizeof *R);
+    int rc_out = 0;
+    for (size_t r = 0; r < nr && !rc_out; r++) {
         double y = rc[r].y, z = rc[r].z;
-        double complex *Rr = R + r * 4 * NN;
         pv_quad Qown;
         int shared = receiver_quad(hf, q, Q, o, &rc[r], &Qown, err);
         if (shared < 0) {
-            free(sm);
-            return -1;
+            rc_out = -1;
+            break;
         }
         const pv_quad *Qr = shared ? Q : &Qown;
-        for (size_t n = 0; n < Qr->n; n++) {
-            double p = Qr->p[n];
-            double complex Gf[4][4];
-            pv_hs_green(hf, hyd, q, p, z, Gf);
-            double w = Qr->w[n] / M_PI, cy = cos(p * y), sy = sin(p * y);
-            /* s / D_m, regular at p = p_m; mode 0 is set through f_0 below */
-            sm[0] = 0.0;
-            for (int m = 1; m < M; m++) sm[m] = s_over_D(m, a, p);
-            /* G_ij phi_jm is odd in p exactly when i = y (for every j): even
-             * parts pair with cos(p y), odd parts with i sin(p y) */
-            double complex wt[4];
-            for (int i = 0; i < 4; i++) wt[i] = w * (i == PV_UY ? I * sy : cy);
-            for (int m = 0; m < M; m++) {
-                double sg = (m & 1) ? -1.0 : 1.0, pm = m * M_PI / a;
-                /* f_m = sg 2 p sm, g_m = -i sg 2 p_m sm; f_0 = 2 a sinc(p a) -> 2 a at p = 0 */
-                double fm = m == 0 ? 2.0 * a * sinc(p * a) : sg * 2.0 * p * sm[m];
-                double complex gm = -I * sg * 2.0 * pm * sm[m];
-                for (int i = 0; i < 4; i++) {
-                    Rr[i * NN + idx(M, 0, m)] += wt[i] * Gf[i][PV_TX] * fm;
-                    Rr[i * NN + idx(M, 2, m)] += wt[i] * Gf[i][PV_TZ] * fm;
-                    if (m > 0) Rr[i * NN + idx(M, 1, m)] += wt[i] * Gf[i][PV_TY] * gm;
+        int kept = shared && z == 0.0 && Gkeep;
+        for (size_t n0 = 0; n0 < Qr->n; n0 += CHUNK) {
+            int nb = (int)(Qr->n - n0 < CHUNK ? Qr->n - n0 : CHUNK);
+            for (int t = 0; t < nb; t++) {
+                size_t n = n0 + (size_t)t;
+                double p = Qr->p[n];
+                const double complex (*G)[4][4] = Gc;
+                if (kept) G = Gkeep + n * (size_t)nhyd; /* the compliance's own G */
+                else pv_hs_green_cases(hf, nhyd, hyd, q, p, z, Gc);
+                double w = Qr->w[n] / M_PI, cy = cos(p * y), sy = sin(p * y);
+                s_over_D_all(M, a, p, sin(p * a), sm);
+                double *f = F + (size_t)t * M, *g = Gm + (size_t)t * M;
+                /* f_m = sg 2 p sm, g_m = -i sg 2 p_m sm, so i g_m = sg 2 p_m sm; f_0 = 2 a sinc(p a) */
+                f[0] = 2.0 * a * sinc(p * a);
+                g[0] = 0.0;
+                for (int m = 1; m < M; m++) {
+                    double sg = (m & 1) ? -2.0 : 2.0;
+                    f[m] = sg * p * sm[m];
+                    g[m] = sg * (m * M_PI / a) * sm[m];
                 }
+                /* G_ij phi_jm is odd in p exactly when i = y (for every j): even
+                 * parts pair with cos(p y), odd parts with i sin(p y) */
+                for (int h = 0; h < nhyd; h++) {
+                    double *axz = Axz + ((size_t)h * CHUNK + t) * 16, *ay = Ay + ((size_t)h * CHUNK + t) * 8;
+                    for (int i = 0; i < 4; i++) {
+                        double complex wt = w * (i == PV_UY ? I * sy : cy);
+                        double complex vx = wt * G[h][i][PV_TX], vz = wt * G[h][i][PV_TZ];
+                        double complex vy = wt * G[h][i][PV_TY];
+                        axz[4 * i + 0] = creal(vx);
+                        axz[4 * i + 1] = cimag(vx);
+                        axz[4 * i + 2] = creal(vz);
+                        axz[4 * i + 3] = cimag(vz);
+                        ay[2 * i + 0] = creal(vy);
+                        ay[2 * i + 1] = cimag(vy);
+                    }
+                }
+            }
+            for (int h = 0; h < nhyd; h++) {
+                cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, 16, M, nb, 1.0,
+                            Axz + (size_t)h * CHUNK * 16, 16, F, M, 0.0, Oxz, M);
+                cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, 8, M, nb, 1.0,
+                            Ay + (size_t)h * CHUNK * 8, 8, Gm, M, 0.0, Oy, M);
+                double complex *Rr = R + ((size_t)h * nr + r) * 4 * NN;
+                for (int i = 0; i < 4; i++)
+                    for (int m = 0; m < M; m++) {
+                        Rr[i * NN + idx(M, 0, m)] += Oxz[(4 * i + 0) * M + m] + I * Oxz[(4 * i + 1) * M + m];
+                        Rr[i * NN + idx(M, 2, m)] += Oxz[(4 * i + 2) * M + m] + I * Oxz[(4 * i + 3) * M + m];
+                        /* times g_m = -i (i g_m) */
+                        if (m > 0)
+                            Rr[i * NN + idx(M, 1, m)] += -I * (Oy[(2 * i) * M + m] + I * Oy[(2 * i + 1) * M + m]);
+                    }
             }
         }
         if (!shared) pv_quad_free(&Qown);
     }
-    free(sm);
-    return 0;
+    free(F); free(Gm); free(Axz); free(Ay); free(Oxz); free(Oy); free(sm); free(Gc);
+    return rc_out;
 }

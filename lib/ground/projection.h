@@ -49,11 +49,26 @@ static inline size_t pv_proj_size(int M) { return 3 * (size_t)M; }
 int pv_project_compliance(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                           const pv_quad *Q, const pv_proj_opts *o, double complex *C, pv_err *err);
 
+/* The same, keeping G(q, p_n, z = 0) of every node n and case h in
+ * Gkeep[n * nhyd + h] (Q->n * nhyd entries) for the surface receivers. */
+int pv_project_compliance_keep(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+                               const pv_quad *Q, const pv_proj_opts *o, double complex *C,
+                               double complex (*Gkeep)[4][4], pv_err *err);
+
 /* Receiver functions R[((r * 4 + i) * N) + (j,m)]: response i in {ux, uy, uz, pf}
  * at receiver r per unit modal traction T_{jm}. */
 int pv_project_receivers(const pv_hs_freq *hf, pv_hydraulic hyd, double q, const pv_quad *Q,
                          const pv_proj_opts *o, size_t nr, const pv_receiver *rc,
                          double complex *R, pv_err *err);
+
+/* The same for nhyd cases at once (R holds nhyd blocks of nr * 4 * N values;
+ * the waves are shared), reading G at surface receivers that share the
+ * footprint nodes from Gkeep as pv_project_compliance_keep left it (NULL:
+ * evaluate it). */
+int pv_project_receivers_cases(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+                               const pv_quad *Q, const pv_proj_opts *o, size_t nr,
+                               const pv_receiver *rc, const double complex (*Gkeep)[4][4],
+                               double complex *R, pv_err *err);
 
 /* Footprint transforms of the mode functions (for tests and pvcouple):
  * f_m(p) = int cos(p_m y) e^{-ipy} dy, g_m(p) = int sin(p_m y) e^{-ipy} dy over |y| < a. */
