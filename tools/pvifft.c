@@ -60,6 +60,7 @@ typedef struct {
 typedef struct {
     size_t nq, per, nc, nr, nh, nk;
     double V, dq;
+    int half;          /* the stream held q > 0 only (q.half=conj) */
     double *q;
     unsigned char *seen;
     double complex *L; /* nq x per */
@@ -81,6 +82,7 @@ static size_t parse_components(const char *text, const pv_axis *comp, outcomp *o
 typedef struct {
     pv_chain_axes ca;
     long qi;
+    int half;
     double q, V, dq;
     double *om; /* one Omega per harmonic (owned) */
 } frame_info;
@@ -100,6 +102,7 @@ static void read_info(const pv_frame *f, const char *name, long k, pv_qtrack *tr
     if (pv_qtrack_add(track, &f->meta, what, &qf, &err))
         pv_tool_die(&tool, &err);
     fi->qi = qf.index;
+    fi->half = qf.half;
     fi->q = qf.q;
     fi->dq = qf.dq;
     if (pv_meta_get_double(&f->meta, PV_KEY_LOAD_SPEED, &fi->V))
@@ -124,6 +127,7 @@ static void take_first(collected *c, pv_frame *f, frame_info *fi, long qcount, c
     c->per = c->nc * c->nr * c->nh * c->nk;
     c->V = fi->V;
     c->dq = fi->dq;
+    c->half = fi->half;
     c->omega = fi->om;
     fi->om = NULL;
     if ((double)c->per * (double)c->nq * 16 > 8e9)
@@ -179,6 +183,35 @@ static void check_grid(collected *c, const char *name)
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: load.speed = %g m/s", name, c->V);
 }
 
+/* A q.half=conj stream holds q_n = (n + 1/2) dq, n < nq, of real signals:
+ * the whole grid is q_{-n-1} = -q_n with L(-q) = conj L(q). */
+static void unfold_half(collected *c, const char *name)
+{
+    for (size_t k = 0; k < c->nk; k++)
+        if (c->omega[k] != 0)
+            pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: q.half=conj with a harmonic load (harmonic.omega "
+                         "= %g): only constant loads are real signals", name, c->omega[k]);
+    if (fabs(c->q[0] - 0.5 * c->dq) > 1e-6 * c->dq)
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: q.half=conj, but the grid starts at q = %.10g, not dq/2 = "
+                     "%.10g", name, c->q[0], 0.5 * c->dq);
+    size_t nq = c->nq, per = c->per;
+    double *q = pv_tool_alloc(&tool, 2 * nq, sizeof *q);
+    double complex *L = pv_tool_alloc(&tool, 2 * nq * per, sizeof *L);
+    for (size_t n = 0; n < nq; n++) {
+        q[nq + n] = c->q[n];
+        q[nq - 1 - n] = -c->q[n];
+        const double complex *src = c->L + n * per;
+        memcpy(L + (nq + n) * per, src, per * sizeof *L);
+        for (size_t j = 0; j < per; j++)
+            L[(nq - 1 - n) * per + j] = conj(src[j]);
+    }
+    free(c->q);
+    free(c->L);
+    c->q = q;
+    c->L = L;
+    c->nq = 2 * nq;
+}
+
 /* Reads the whole stream into c: every q of the grid, each once. */
 static void collect(FILE *fp, const char *name, const pv_args *a, collected *c, outcomp *oc,
                     size_t *noc)
@@ -215,6 +248,8 @@ static void collect(FILE *fp, const char *name, const pv_args *a, collected *c, 
         pv_tool_die(&tool, &err);
     pv_qtrack_free(&track);
     check_grid(c, name);
+    if (c->half)
+        unfold_half(c, name);
 }
 
 static size_t parse_components(const char *text, const pv_axis *comp, outcomp *oc)
@@ -267,6 +302,11 @@ static void put_meta(pv_frame *out, const collected *c, int argc, char **argv)
         pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
     pv_meta_set(&out->meta, "ifft.dq", "%.17g", c->dq);
     pv_meta_set(&out->meta, "ifft.q0", "%.17g", c->q[0]);
+    if (c->half) { /* the grid transformed is the whole one, rebuilt from q > 0 */
+        pv_meta_del(&out->meta, PV_KEY_Q_HALF);
+        pv_meta_set(&out->meta, PV_KEY_Q_COUNT, "%zu", c->nq);
+        pv_meta_set(&out->meta, "ifft.q_half", "conj: the stream held q > 0, q < 0 rebuilt as conj");
+    }
     pv_tool_history(&tool, out);
     pv_case_stamp(&out->meta);
     (void)argc;

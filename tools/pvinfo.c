@@ -41,6 +41,7 @@ typedef struct {
 typedef struct {
     uint64_t fp;
     char part[32];
+    int half; /* q.half=conj */
     pv_qtrack t;
 } qgroup;
 
@@ -66,6 +67,7 @@ static void track_q(qgroups *qs, const pv_frame *f, const char *name, uint64_t i
         qgroup *g = &qs->g[qs->n++];
         g->fp = fp;
         snprintf(g->part, sizeof g->part, "%s", part);
+        g->half = pv_meta_get(&f->meta, "q.half") != NULL;
         pv_qtrack_init(&g->t, name);
     }
     char what[300];
@@ -92,8 +94,9 @@ static void report_q(qgroups *qs, totals *tot)
         const pv_qtrack *t = &qs->g[i].t;
         pv_err err = {0, ""};
         int bad = pv_qtrack_finish(t, 0, &err);
-        printf("  q frames%s%s: case %016llx, %ld of q.count %ld%s%s\n", qs->g[i].part[0] ? " part=" : "",
+        printf("  q frames%s%s: case %016llx, %ld of q.count %ld%s%s%s\n", qs->g[i].part[0] ? " part=" : "",
                qs->g[i].part, (unsigned long long)qs->g[i].fp, t->frames, t->count,
+               qs->g[i].half ? " (q > 0 of a conjugate-symmetric grid of twice as many)" : "",
                t->shards > 1 ? " (sharded)" : "", bad ? ": INCOMPLETE" : ", complete");
         if (bad) {
             fprintf(stderr, "pvinfo: %s\n", err.msg);

@@ -38,6 +38,8 @@ static const pv_param params[] = {
     {"fmax", PV_P_DOUBLE, "80", PV_U_FREQ, 1e-3, 1e5, NULL, "receiver frequencies covered around f0"},
     {"nq", PV_P_INT, "0", PV_U_NONE, 0, PV_NQ_MAX, NULL, "q samples (0: from window and fmax)"},
     {"q", PV_P_LIST, "", PV_U_WAVENUMBER, -1e6, 1e6, NULL, "explicit q values instead of the grid"},
+    {"symmetry", PV_P_CHOICE, "auto", PV_U_NONE, 1, 0, "auto|none",
+     "auto: a constant load (f0 = 0) on the grid computes and carries q > 0 only (H(-q) = conj H(q)); none: every q"},
     {"shard", PV_P_INT, "0", PV_U_NONE, 0, 1 << 20, NULL, "this process's block of the q grid (0-based)"},
     {"shards", PV_P_INT, "1", PV_U_NONE, 1, 1 << 20, NULL, "number of contiguous q blocks"},
     {"ae", PV_P_DOUBLE, "4", PV_U_LENGTH, 1e-3, 1e4, NULL, "embankment half-width a_e (footprint |y| < a_e)"},
@@ -69,6 +71,8 @@ static const pv_tool tool = {
         "(part=receivers: ux, uy, uz, pf at each receiver per unit modal traction).\n"
         "raw=y writes 'kernel' frames of G(q, p, z) instead (16 components: response\n"
         "ux, uy, uz, pf to tractions tx, ty, tz and the hydraulic input h).\n"
+        "For a constant load (f0 = 0) only q > 0 is computed and carried (q.half=conj):\n"
+        "the q < 0 half is the complex conjugate, rebuilt by pvifft (symmetry=none: all q).\n"
         "Convention: exp(i(q x + p y - w t)), z down; see docs/THEORY.md.",
     .example = "pvkernel speed=250km/h modes=16 z=1:20:20 | pvinfo brief=y",
     .params = params,
@@ -88,6 +92,7 @@ typedef struct {
     double *qs;    /* the q values of the whole grid (owned) */
     size_t nq;
     double dq;     /* grid spacing; 0 for an explicit q list */
+    int half;      /* qs holds the q > 0 half of the grid (q.half=conj) */
     size_t shard, shards, q_lo, q_hi; /* this process's block [q_lo, q_hi) */
 } job;
 
@@ -149,7 +154,7 @@ static void put_common(pv_frame *f, const job *jb, double q, size_t iq)
     pv_meta_put_case(&f->meta, &jb->gc);
     pv_qframe qf = {.q = q, .omega = jb->fixed_freq ? jb->freq_w : jb->gc.Omega + q * jb->gc.V,
                     .dq = jb->dq, .index = (long)iq, .count = (long)jb->nq,
-                    .shard = (long)jb->shard, .shards = (long)jb->shards};
+                    .shard = (long)jb->shard, .shards = (long)jb->shards, .half = jb->half};
     pv_meta_put_qframe(&f->meta, &qf);
     pv_meta_set(&f->meta, "convention", "exp(i(qx+py-wt)), z down, tractions on the ground");
     pv_tool_history(&tool, f);
@@ -319,8 +324,14 @@ static void make_grid(const pv_args *a, job *jb)
         if (pv_get_int(a, "nq") > 0) grid.nq = (size_t)pv_get_int(a, "nq");
         nq = grid.nq;
         jb->dq = grid.dq;
+        /* a real signal: H(-q) = conj H(q), so the q > 0 half says everything
+         * (an odd grid would hold q = 0, refused below for f0 = 0) */
+        jb->half = pv_get_choice(a, "symmetry") == 0 && gc->Omega == 0 && !jb->raw && !jb->fixed_freq &&
+                   nq % 2 == 0;
+        size_t first = jb->half ? nq / 2 : 0;
+        if (jb->half) nq /= 2;
         jb->qs = pv_tool_alloc(&tool, nq, sizeof *jb->qs);
-        for (size_t i = 0; i < nq; i++) jb->qs[i] = pv_qgrid_at(&grid, i);
+        for (size_t i = 0; i < nq; i++) jb->qs[i] = pv_qgrid_at(&grid, first + i);
     }
     jb->nq = nq;
     /* w = 0 is a regular static point unless k = |(q, p)| = 0 as well */

@@ -73,6 +73,7 @@ typedef struct {
     pv_axis comp, recv;
     const char *hyd[PV_HYD_COUNT];
     long qcount;
+    int half; /* q.half=conj */
     double dq, V;
     char *ry, *rz; /* receivers.y, receivers.z of the first frame (owned) */
     long last_index;
@@ -140,6 +141,7 @@ static void set_reference(reference *ref, input *in, size_t nin, const char *hyd
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s lacks 'q.index'", what);
     ref->dq = 0;
     pv_meta_get_double(&in[0].f.meta, "q.dq", &ref->dq);
+    ref->half = pv_meta_get(&in[0].f.meta, PV_KEY_Q_HALF) != NULL;
     ref->V = need_num(&in[0].f, "load.speed", what);
     check_speed(ref->V, in[0].name);
     if (pv_is_set(a, "speed")) {
@@ -200,6 +202,11 @@ static void check_frame(const reference *ref, input *in, long frame_no, int firs
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: load.omega changed within the stream", what);
     long qc;
     double dq = 0;
+    int half = pv_meta_get(&in->f.meta, PV_KEY_Q_HALF) != NULL;
+    if (half != ref->half)
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s holds %s, the first input %s: not the same q grid; run "
+                     "pvkernel symmetry=none for the constant load", what,
+                     half ? "q > 0 only (q.half=conj)" : "every q", half ? "every q" : "q > 0 only (q.half=conj)");
     if (pv_meta_get_long(&in->f.meta, "q.count", &qc) || qc != ref->qcount)
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: q.count differs (%ld, first input %ld): not the same q grid",
                      what, qc, ref->qcount);
@@ -358,12 +365,15 @@ static void loaded_frame(const reference *ref, input *in, size_t nharm, const pv
     for (size_t k = 0; k < nharm; k++) {
         const double complex *H = in[k].f.data;
         size_t nh_in = in[k].f.count / per;
+        /* a constant load F cos(-phase) is a real signal: A real keeps
+         * L(-q) = conj L(q), which a q.half=conj stream relies on */
+        double complex A = in[k].omega == 0 ? creal(in[k].A) : in[k].A;
         for (size_t h = 0; h < ref->nh; h++) {
             size_t hs = (size_t)in[k].hidx[h];
             if (hs >= nh_in)
                 pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: payload too short", in[k].name);
             for (size_t e = 0; e < per; e++)
-                o[e + per * (h + ref->nh * k)] = in[k].A * S * H[e + per * hs];
+                o[e + per * (h + ref->nh * k)] = A * S * H[e + per * hs];
         }
     }
     static const char *const drop[] = {PV_KEY_UNITS, NULL};

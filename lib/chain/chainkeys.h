@@ -14,6 +14,7 @@
 #define PV_KEY_UNITS "units"
 /* per case */
 #define PV_KEY_Q_COUNT "q.count"
+#define PV_KEY_Q_HALF "q.half"       /* "conj": the stream holds q > 0 only, H(-q) = conj H(q) */
 #define PV_KEY_Q_DQ "q.dq"             /* absent for an explicit q list */
 #define PV_KEY_LOAD_SPEED "load.speed" /* V, m/s */
 #define PV_KEY_LOAD_OMEGA "load.omega" /* Omega, rad/s */

@@ -113,6 +113,7 @@ int pv_meta_put_qframe(pv_meta *m, const pv_qframe *f)
     rc |= pv_meta_set(m, PV_KEY_Q_COUNT, "%ld", f->count);
     if (f->dq > 0) rc |= pv_meta_set(m, PV_KEY_Q_DQ, "%.17g", f->dq);
     if (f->shards > 1) rc |= pv_meta_set(m, PV_KEY_Q_SHARD, "%ld/%ld", f->shard, f->shards);
+    if (f->half) rc |= pv_meta_set(m, PV_KEY_Q_HALF, "conj");
     return rc ? -1 : 0;
 }
 
@@ -134,6 +135,12 @@ int pv_meta_get_qframe(const pv_meta *m, pv_qframe *f, pv_err *err)
     if (sh && parse_shard(sh, f->count, &f->shard, &f->shards))
         return pv_fail(err, PV_ERR_FORMAT, "%s='%s' is not k/n with 0 <= k < n <= q.count",
                        PV_KEY_Q_SHARD, sh);
+    const char *half = pv_meta_get(m, PV_KEY_Q_HALF);
+    if (half && strcmp(half, "conj") != 0)
+        return pv_fail(err, PV_ERR_FORMAT, "%s='%s': the only symmetry known is 'conj'", PV_KEY_Q_HALF, half);
+    if (half && !(f->q > 0 && f->dq > 0))
+        return pv_fail(err, PV_ERR_FORMAT, "%s=conj needs q > 0 and q.dq (q = %.17g)", PV_KEY_Q_HALF, f->q);
+    f->half = half != NULL;
     return 0;
 }
 

@@ -29,9 +29,11 @@ typedef struct {
     double dq;         /* 0: absent (an explicit q list) */
     long index, count; /* 0 <= index < count <= PV_NQ_MAX */
     long shard, shards; /* 0/1 when unsharded */
+    int half;           /* q.half=conj: the q > 0 half of a grid of 2 count samples */
 } pv_qframe;
 
-/* Writes q, omega, q.index, q.count, q.dq (if > 0) and q.shard (if shards > 1). */
+/* Writes q, omega, q.index, q.count, q.dq (if > 0), q.shard (if shards > 1) and
+ * q.half (if half). */
 int pv_meta_put_qframe(pv_meta *m, const pv_qframe *f);
 /* Reads and checks them; the message names the key that is missing or bad. */
 int pv_meta_get_qframe(const pv_meta *m, pv_qframe *f, pv_err *err);

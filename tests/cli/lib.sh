@@ -30,6 +30,34 @@ expect() {
     fi
 }
 
+# refuse NAME STATUS TEXT CMD...: CMD fails with STATUS, one stderr line that
+# starts with the tool's name and holds TEXT, nothing on stdout, within 60 s.
+# A streaming tool (STREAMING=1) may have passed on the frames before the
+# fault; they must then read as an incomplete stream or as one shard of a
+# grid (which pvifft refuses alone), never as a whole grid.
+refuse() {
+    local name=$1 want=$2 text=$3
+    shift 3
+    local streaming=${STREAMING:-0}
+    timeout 60 "$@" >"$T/out" 2>"$T/err"
+    rc=$?
+    if [ "$rc" -eq 124 ]; then
+        fail "$name" "hung (killed after 60 s)"
+    elif [ "$rc" -ne "$want" ]; then
+        fail "$name" "status $rc, want $want; stderr: $(head -c 300 "$T/err")"
+    elif ! grep -qF -- "$text" "$T/err"; then
+        fail "$name" "stderr lacks '$text': $(head -c 300 "$T/err")"
+    elif [ "$(wc -l < "$T/err")" -ne 1 ] || ! grep -q '^pv[a-z]*: ' "$T/err"; then
+        fail "$name" "not one line naming the tool: $(head -c 300 "$T/err")"
+    elif [ -s "$T/out" ] && [ "$streaming" = 0 ]; then
+        fail "$name" "wrote $(wc -c < "$T/out") bytes to stdout"
+    elif [ -s "$T/out" ] && pvinfo "$T/out" > "$T/partial" 2>&1 && ! grep -q "(sharded), complete" "$T/partial"; then
+        fail "$name" "what it wrote before failing reads as a whole stream"
+    else
+        pass "$name"
+    fi
+}
+
 # check NAME CMD...: passes when the command succeeds.
 check() {
     local name=$1
@@ -39,6 +67,8 @@ check() {
 
 # has FILE TEXT: the file contains the fixed string.
 has() { grep -qF -- "$2" "$1"; }
+# hasnot FILE TEXT: the file does not contain it.
+hasnot() { ! grep -qF -- "$2" "$1"; }
 
 # ---- Values. A value check must fail, not pass, when its row is missing or
 # its value is empty, NaN or not a number: awk takes "" as 0, and "nan" as

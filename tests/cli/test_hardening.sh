@@ -6,34 +6,6 @@
 suite=hardening
 . "$(dirname "$0")/lib.sh"
 
-# refuse NAME STATUS TEXT CMD...: CMD fails with STATUS, one stderr line that
-# starts with the tool's name and holds TEXT, nothing on stdout, within 60 s.
-# A streaming tool (STREAMING=1) may have passed on the frames before the
-# fault; they must then read as an incomplete stream or as one shard of a
-# grid (which pvifft refuses alone), never as a whole grid.
-refuse() {
-    local name=$1 want=$2 text=$3
-    shift 3
-    local streaming=${STREAMING:-0}
-    timeout 60 "$@" >"$T/out" 2>"$T/err"
-    rc=$?
-    if [ "$rc" -eq 124 ]; then
-        fail "$name" "hung (killed after 60 s)"
-    elif [ "$rc" -ne "$want" ]; then
-        fail "$name" "status $rc, want $want; stderr: $(head -c 300 "$T/err")"
-    elif ! grep -qF -- "$text" "$T/err"; then
-        fail "$name" "stderr lacks '$text': $(head -c 300 "$T/err")"
-    elif [ "$(wc -l < "$T/err")" -ne 1 ] || ! grep -q '^pv[a-z]*: ' "$T/err"; then
-        fail "$name" "not one line naming the tool: $(head -c 300 "$T/err")"
-    elif [ -s "$T/out" ] && [ "$streaming" = 0 ]; then
-        fail "$name" "wrote $(wc -c < "$T/out") bytes to stdout"
-    elif [ -s "$T/out" ] && pvinfo "$T/out" > "$T/partial" 2>&1 && ! grep -q "(sharded), complete" "$T/partial"; then
-        fail "$name" "what it wrote before failing reads as a whole stream"
-    else
-        pass "$name"
-    fi
-}
-
 small="speed=70km/h modes=4 nq=32 fmax=10 accuracy=1"
 pvkernel $small z=1,5 > k.pv && pvcouple k.pv > c.pv && pvload c.pv > l.pv && pvifft components=uz,vz,pf l.pv > h.pv 2>/dev/null
 check chain-runs test -s h.pv
@@ -59,7 +31,8 @@ case ${PV_BIN:-} in
 esac
 
 # 3. Loop counts from untrusted doubles: an Omega spacing of 1e30 rad/s.
-pvload amp=1,1 phase=0,0 c.pv c.pv > l2.pv
+pvkernel $small symmetry=none z=1,5 | pvcouple > cf.pv
+pvload amp=1,1 phase=0,0 cf.pv cf.pv > l2.pv
 pvcat set=harmonic.omega=0,1e30 l2.pv > far.pv
 refuse spectrum-far-harmonics 2 "frequency steps" pvifft kind=spectrum far.pv
 
@@ -88,14 +61,14 @@ cut_at() { # cut_at FILE FRAME: the bytes before frame FRAME
     off=$(pvinfo brief=y meta=n "$1" | awk -v f="$2" '$1 == f { sub("@", "", $2); print $2 }')
     head -c "$off" "$1"
 }
-cut_at k.pv 40 > kcut.pv
-STREAMING=1 refuse cut-kernel-pvcouple 3 "incomplete: 20 of the 32 q frames arrived" pvcouple kcut.pv
+cut_at k.pv 20 > kcut.pv
+STREAMING=1 refuse cut-kernel-pvcouple 3 "incomplete: 10 of the 16 q frames arrived" pvcouple kcut.pv
 run pvinfo kcut.pv
 expect cut-kernel-pvinfo 3
 check cut-kernel-pvinfo-says has "$T/out" "INCOMPLETE"
-cut_at c.pv 20 > ccut.pv
+cut_at c.pv 10 > ccut.pv
 STREAMING=1 refuse cut-coupled-pvload 3 "incomplete" pvload ccut.pv
-cut_at l.pv 31 > lcut.pv
+cut_at l.pv 15 > lcut.pv
 refuse cut-loaded-pvifft 3 "incomplete" pvifft lcut.pv
 run pvcouple a0.pv
 expect one-shard-alone-ok 0

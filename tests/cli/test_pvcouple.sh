@@ -4,7 +4,7 @@
 suite=pvcouple
 . "$(dirname "$0")/lib.sh"
 
-pvkernel modes=8 nq=4 accuracy=1 z=3 > g.pv
+pvkernel modes=8 nq=8 accuracy=1 z=3 > g.pv
 run pvcouple g.pv
 expect runs 0
 cp "$T/out" c.pv

@@ -10,7 +10,18 @@ run pvkernel $small
 expect runs 0
 cp "$T/out" all.pv
 pvinfo all.pv > info.txt
-check two-frames-per-q has info.txt "16 frames"
+# a constant load: the q > 0 half of the 8 q, two frames each
+check two-frames-per-q has info.txt "8 frames"
+check half-grid has info.txt "q.half=conj"
+run pvkernel $small symmetry=none
+expect symmetry-none 0
+pvinfo "$T/out" > info-full.txt
+check symmetry-none-all-q has info-full.txt "16 frames"
+check symmetry-none-no-half hasnot info-full.txt "q.half"
+run pvkernel $small f0=5
+expect harmonic-runs 0
+pvinfo "$T/out" > info-f0.txt
+check harmonic-all-q has info-f0.txt "16 frames"
 check compliance-part has info.txt "part=compliance"
 check receivers-part has info.txt "part=receivers"
 check soil-in-metadata has info.txt "soil.b=1000000"
