@@ -39,6 +39,8 @@ static const pv_param params[] = {
     {"rho_S", PV_P_DOUBLE, "635", PV_U_DENSITY, 1e-3, 1e5, NULL, "sleeper density"},
     {"b_s", PV_P_DOUBLE, "1.26", PV_U_LENGTH, 1e-6, 100, NULL, "sleeper half-length"},
     {"h_s", PV_P_DOUBLE, "0.233", PV_U_LENGTH, 1e-6, 10, NULL, "sleeper height"},
+    {"check", PV_P_BOOL, "y", PV_U_NONE, 1, 0, NULL,
+     "estimate the mode truncation error: solve again with half the modes (error.modes)"},
     {"rcond_warn", PV_P_DOUBLE, "1e-13", PV_U_NONE, 0, 1, NULL, "warn when the system's condition estimate falls below"},
 };
 
@@ -138,7 +140,9 @@ typedef struct {
     int Mk;
     size_t nr, nh;
     pv_couple_plan *plan;
-    double complex *ut, *ub, *Tg, *T;
+    pv_couple_plan *check; /* half the modes, for error.modes (NULL: no check) */
+    int Mc;                /* the check's modes */
+    double complex *ut, *ub, *Tg, *T, *outc;
     pv_writer *wr;
     double rwarn;
     int warned;
@@ -162,6 +166,14 @@ static void start_stream(stream *S, const pv_args *a, const pv_ground_case *gc, 
     if (S->E.M > S->Mk)
         pv_tool_fail(&tool, PV_ERR_USAGE, "modes=%d exceeds the kernel stream's %d modes", S->E.M, S->Mk);
     if (!(S->plan = pv_couple_plan_new(&S->E, S->Mk, &err))) pv_tool_die(&tool, &err);
+    /* the mode check: the same solve on the first M/2 modes (M >= 4) */
+    S->Mc = S->E.M / 2;
+    if (pv_get_bool(a, "check") && S->Mc >= 2) {
+        pv_embankment Ec = S->E;
+        Ec.M = S->Mc;
+        if (!(S->check = pv_couple_plan_new(&Ec, S->Mk, &err))) pv_tool_die(&tool, &err);
+    }
+    S->outc = pv_tool_alloc(&tool, 4 * (S->nr + 2) * S->nh, sizeof *S->outc);
     size_t n3 = 3 * (size_t)S->E.M, Nk = 3 * (size_t)S->Mk;
     S->ut = pv_tool_alloc(&tool, n3, sizeof *S->ut);
     S->ub = pv_tool_alloc(&tool, n3, sizeof *S->ub);
@@ -189,40 +201,64 @@ static void check_frames(const stream *S, const pv_ground_case *gc, const pv_fra
                      (unsigned long long)fr->count, S->nh * S->nr * 4 * Nk);
 }
 
-/* Solves every hydraulic case of one q: the receivers, the rail and the top
- * into out; the force reaching the ground and the condition into fz, rcq. */
-static void solve_q(stream *S, double q, double w, const pv_frame *fc, const pv_frame *fr,
-                    double complex *out, double *fz, double *rcq)
+/* One hydraulic case h of one q with a plan of M modes: the receivers, the
+ * rail and the top into out (this case's block of 4 (nr + 2) values). */
+static void solve_case(stream *S, pv_couple_plan *plan, int M, double q, double w, const pv_frame *fc,
+                       const pv_frame *fr, size_t h, double complex *out, pv_couple_out *co)
 {
     pv_err err = {0};
-    size_t Nk = 3 * (size_t)S->Mk, nr = S->nr, nrec = nr + 2;
+    size_t Nk = 3 * (size_t)S->Mk, nr = S->nr;
     const double complex *C = fc->data, *R = fr->data;
+    *co = (pv_couple_out){.u_top = S->ut, .u_bot = S->ub, .Tg = S->Tg};
+    if (pv_couple_solve_plan(plan, q, w, C + h * Nk * Nk, co, &err)) pv_tool_die(&tool, &err);
+    /* co.Tg uses the M-mode layout; spread into the kernel's Mk layout */
+    memset(S->T, 0, Nk * sizeof *S->T);
+    for (int c = 0; c < 3; c++)
+        for (int m = 0; m < M; m++) S->T[(size_t)c * S->Mk + m] = S->Tg[(size_t)c * M + m];
+    for (size_t r = 0; r < nr; r++)
+        for (int i = 0; i < 4; i++) {
+            double complex v = 0;
+            const double complex *Rr = R + ((h * nr + r) * 4 + i) * Nk;
+            for (size_t j = 0; j < Nk; j++) v += Rr[j] * S->T[j];
+            out[r * 4 + i] = v;
+        }
+    /* rail: its vertical displacement (the mean of w_top, or of the plate for
+     * sleeper=mortar, over its strip); top: the centre line y = 0 */
+    out[nr * 4 + 2] = co->w_rail;
+    out[(nr + 1) * 4 + 0] = co->top0[0];
+    out[(nr + 1) * 4 + 2] = co->top0[2];
+}
+
+/* Solves every hydraulic case of one q: the receivers, the rail and the top
+ * into out; the force reaching the ground and the condition into fz, rcq;
+ * with the mode check, per receiver the largest |u_M - u_{M/2}| over its
+ * components and cases relative to its largest |u_M| into em. */
+static void solve_q(stream *S, double q, double w, const pv_frame *fc, const pv_frame *fr,
+                    double complex *out, double *fz, double *rcq, double *em)
+{
+    size_t nrec = S->nr + 2;
     for (size_t h = 0; h < S->nh; h++) {
-        pv_couple_out co = {.u_top = S->ut, .u_bot = S->ub, .Tg = S->Tg};
-        if (pv_couple_solve_plan(S->plan, q, w, C + h * Nk * Nk, &co, &err)) pv_tool_die(&tool, &err);
-        /* co.Tg uses the M-mode layout; spread into the kernel's Mk layout */
-        memset(S->T, 0, Nk * sizeof *S->T);
-        for (int c = 0; c < 3; c++)
-            for (int m = 0; m < S->E.M; m++) S->T[(size_t)c * S->Mk + m] = S->Tg[(size_t)c * S->E.M + m];
+        pv_couple_out co;
+        solve_case(S, S->plan, S->E.M, q, w, fc, fr, h, out + h * nrec * 4, &co);
         if (co.rcond < S->rwarn && !S->warned) {
             fprintf(stderr, "pvcouple: warning: coupling system poorly conditioned at q=%g "
                             "(rcond %.2g); results there may be inaccurate\n", q, co.rcond);
             S->warned = 1;
         }
-        for (size_t r = 0; r < nr; r++)
-            for (int i = 0; i < 4; i++) {
-                double complex v = 0;
-                const double complex *Rr = R + ((h * nr + r) * 4 + i) * Nk;
-                for (size_t j = 0; j < Nk; j++) v += Rr[j] * S->T[j];
-                out[(h * nrec + r) * 4 + i] = v;
-            }
-        /* rail: its vertical displacement (the mean of w_top, or of the plate for
-         * sleeper=mortar, over its strip); top: the centre line y = 0 */
-        out[(h * nrec + nr) * 4 + 2] = co.w_rail;
-        out[(h * nrec + nr + 1) * 4 + 0] = co.top0[0];
-        out[(h * nrec + nr + 1) * 4 + 2] = co.top0[2];
         fz[h] = creal(co.Fz_ground);
         rcq[h] = co.rcond;
+        if (S->check) solve_case(S, S->check, S->Mc, q, w, fc, fr, h, S->outc + h * nrec * 4, &co);
+    }
+    if (!S->check) return;
+    for (size_t r = 0; r < nrec; r++) {
+        double dmax = 0, umax = 0;
+        for (size_t h = 0; h < S->nh; h++)
+            for (int i = 0; i < 4; i++) {
+                size_t k = (h * nrec + r) * 4 + i;
+                dmax = fmax(dmax, cabs(out[k] - S->outc[k]));
+                umax = fmax(umax, cabs(out[k]));
+            }
+        em[r] = umax > 0 ? dmax / umax : 0;
     }
 }
 
@@ -259,7 +295,8 @@ static void put_receivers(const stream *S, pv_frame *fo)
 
 /* The coupled frame's metadata: the kernel's case, the receivers, the
  * embankment and track, and the per-q diagnostics of the solve. */
-static void put_meta(const stream *S, const pv_frame *fc, const double *fz, const double *rcq, pv_frame *fo)
+static void put_meta(const stream *S, const pv_frame *fc, const double *fz, const double *rcq,
+                     const double *em, pv_frame *fo)
 {
     const pv_embankment *E = &S->E;
     copy_case_meta(&fo->meta, &fc->meta);
@@ -277,6 +314,10 @@ static void put_meta(const stream *S, const pv_frame *fc, const double *fz, cons
      * newton of axle load, and the condition estimate of the solve */
     pv_meta_put_list(&fo->meta, "couple.fz_ground", fz, S->nh);
     pv_meta_put_list(&fo->meta, "couple.rcond", rcq, S->nh);
+    if (S->check) { /* per receiver: this q's mode-truncation estimate (docs/ACCURACY.md) */
+        pv_meta_put_list(&fo->meta, PV_KEY_ERROR_MODES_Q, em, S->nr + 2);
+        pv_meta_set(&fo->meta, "error.modes.check", "%d against %d modes", S->E.M, S->Mc);
+    }
     pv_meta_set(&fo->meta, "track", "%s", (const char *[]){"full", "none", "strip"}[E->track.kind]);
     pv_meta_set(&fo->meta, "track.sleeper", "%s", (const char *[]){"weak", "literal", "mortar"}[E->track.sleeper]);
     if (E->track.kind == PV_TRACK_FULL && E->track.sleeper == PV_SLEEPER_MORTAR) {
@@ -309,8 +350,10 @@ static void couple_q(stream *S, const pv_args *a, pv_frame *fc, pv_frame *fr, pv
     pv_frame fo;
     if (pv_frame_init(&fo, PV_KIND_COUPLED, PV_C128, 4 * (S->nr + 2) * S->nh, &err)) pv_tool_die(&tool, &err);
     double fz[PV_HYD_COUNT], rcq[PV_HYD_COUNT];
-    solve_q(S, qf.q, qf.omega, fc, fr, fo.data, fz, rcq);
-    put_meta(S, fc, fz, rcq, &fo);
+    double *em = pv_tool_alloc(&tool, S->nr + 2, sizeof *em);
+    solve_q(S, qf.q, qf.omega, fc, fr, fo.data, fz, rcq, em);
+    put_meta(S, fc, fz, rcq, em, &fo);
+    free(em);
     if (pv_write(S->wr, &fo, &err)) pv_tool_die(&tool, &err);
     pv_frame_free(&fo);
 }
@@ -345,6 +388,8 @@ int main(int argc, char **argv)
     pv_qtrack_free(&track);
     if (pv_writer_close(S.wr, &err)) pv_tool_die(&tool, &err);
     pv_couple_plan_free(S.plan);
+    pv_couple_plan_free(S.check);
+    free(S.outc);
     free(S.ut);
     free(S.ub);
     free(S.Tg);

@@ -175,7 +175,7 @@ pv_layer pv_layer_table3(void)
 /* sinh(z)/z */
 static double complex sinhc(double complex z)
 {
-    if (cabs(z) < 1e-4) {
+    if (pv_cabs2(z) < 1e-8) {
         double complex z2 = z * z;
         return 1.0 + z2 / 6.0 * (1.0 + z2 / 20.0);
     }
@@ -186,7 +186,7 @@ static double complex sinhc(double complex z)
 static void own_cs(double complex g, double zeta, double h, double complex *c, double complex *s)
 {
     double complex gz = g * zeta;
-    if (cabs(g) * h <= 1.0) {
+    if (pv_cabs2(g) * h * h <= 1.0) {
         double complex e = cexp(-g * h);
         *c = e * ccosh(gz);
         *s = e * zeta * sinhc(gz);
@@ -194,7 +194,7 @@ static void own_cs(double complex g, double zeta, double h, double complex *c, d
     }
     double complex ea = cexp(g * (zeta - h)), eb = cexp(-g * (zeta + h));
     *c = 0.5 * (ea + eb);
-    *s = cabs(gz) >= 1.0 ? (ea - eb) / (2.0 * g) : cexp(-g * h) * zeta * sinhc(gz);
+    *s = pv_cabs2(gz) >= 1.0 ? (ea - eb) / (2.0 * g) : cexp(-g * h) * zeta * sinhc(gz);
 }
 
 /* n-th derivatives (n = 0..4) of C and S given C, S and g^2. */
@@ -212,7 +212,7 @@ static void divdiff(const ctx *c, double zeta, double complex *DC, double comple
 {
     double complex m = 0.5 * c->sg * zeta, e = 0.5 * c->dg * zeta;
     *DC = 0.5 * zeta * zeta * sinhc(m) * sinhc(e);
-    if (cabs(m) < 2.0) {
+    if (pv_cabs2(m) < 4.0) {
         /* [F(A) - F(B)]/(A - B), F(y) = sinh(sqrt y)/sqrt y = sum y^n/(2n+1)! */
         double complex A = c->gp2 * zeta * zeta, B = c->gs2 * zeta * zeta;
         double complex hn = 1.0, Bn = 1.0, sum = 0.0;
@@ -220,7 +220,7 @@ static void divdiff(const ctx *c, double zeta, double complex *DC, double comple
         for (int n = 1; n <= 40; n++) {
             double complex t = hn / f;
             sum += t;
-            if (cabs(t) <= 1e-18 * cabs(sum)) break;
+            if (pv_cabs2(t) <= 1e-36 * pv_cabs2(sum)) break;
             Bn *= B;
             hn = A * hn + Bn;
             f *= (2.0 * n + 2.0) * (2.0 * n + 3.0);
@@ -234,7 +234,7 @@ static void divdiff(const ctx *c, double zeta, double complex *DC, double comple
 /* expm1(z)/z */
 static double complex phi1(double complex z)
 {
-    if (cabs(z) < 1e-5) return 1.0 + z * (0.5 + z / 6.0);
+    if (pv_cabs2(z) < 1e-10) return 1.0 + z * (0.5 + z / 6.0);
     return pv_cexpm1(z) / z;
 }
 
@@ -344,7 +344,7 @@ static void stresses(const ctx *c, const double complex ur[4], const double comp
     *szz = c->lam * c->ik * ur[n] + c->H * uz[n + 1];
 }
 
-static double colnorm(double complex a, double complex b) { return cabs(a) + cabs(b); }
+static double colnorm(double complex a, double complex b) { return pv_cabs1(a) + pv_cabs1(b); }
 
 /* ---- set-up ----------------------------------------------------------- */
 
@@ -379,8 +379,8 @@ static int ctx_init(ctx *c, const pv_layer *L, double q, double pm, double omega
     c->b3 = L->lambda / (L->lambda + L->mu);
     c->b4 = (2.0 * L->lambda + 3.0 * L->mu) / (L->lambda + L->mu);
     double h = c->h;
-    c->dd_ok = cabs(c->dg) * h <= 1.5 && cabs(c->sg) * h <= 10.0;
-    c->face_ok = c->k > 0 && c->k2 >= 2.0 * cabs(c->ks2) && fmin(cabs(c->gp), cabs(c->gs)) * h > 1.0;
+    c->dd_ok = pv_cabs2(c->dg) * h * h <= 2.25 && pv_cabs2(c->sg) * h * h <= 100.0;
+    c->face_ok = c->k > 0 && c->k2 * c->k2 >= 4.0 * pv_cabs2(c->ks2) && fmin(pv_cabs2(c->gp), pv_cabs2(c->gs)) * h * h > 1.0;
     if (c->face_ok) {
         double complex pg = c->gp * c->gs;
         /* gp gs - k^2 = (kp^2 ks^2 - k^2 (kp^2 + ks^2))/(gp gs + k^2), over Delta */
@@ -396,7 +396,7 @@ static int ctx_init(ctx *c, const pv_layer *L, double q, double pm, double omega
             double complex ur[2][4], uz[2][4];
             columns(c, part, basis, h, ur, uz);
             double complex det = ur[0][0] * uz[1][0] - ur[1][0] * uz[0][0];
-            double r = cabs(det) / (colnorm(ur[0][0], uz[0][0]) * colnorm(ur[1][0], uz[1][0]));
+            double r = pv_cabs1(det) / (colnorm(ur[0][0], uz[0][0]) * colnorm(ur[1][0], uz[1][0]));
             if (!(r > best)) continue; /* also skips NaN (0/0 at k = w = 0) */
             best = r;
             c->basis[part] = basis;

@@ -6,6 +6,7 @@
  * the q-dependent part is evaluated from those tables with the same
  * arithmetic, in the same order, as the direct routines below compute it. */
 #include "mortar.h"
+#include "cnum.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -245,12 +246,60 @@ struct pv_mortar {
     int comp[PV_MORTAR_NI_MAX];
     double *Bm; /* [fi M + m]: the contact functions on the solved modes m < M */
     double *Bt; /* [(m - M) nI + fi]: on the tail modes M <= m < Mt; NULL for tail=none */
+    /* the tail's flexibility F_m is smooth in m: it is evaluated at nodes
+     * only and interpolated (local cubic Lagrange), with the node weights
+     * W[j nI^2 + I nI + J] = sum_m L_j(m) B_Im B_Jm / a and
+     * V[j nI + J] = sum_m L_j(m) B_Jm / a summed once per stream */
+    int nn, exact;
+    int *node;       /* nn node modes, M .. Mt - 1, the last Mt - 1 */
+    double *W, *V;
     double Ep[PV_PLATE_MAX * PV_PLATE_MAX], wr[PV_PLATE_MAX], P0[PV_PLATE_MAX];
     plate_tab pt;
     /* the last q: */
     double complex Ft[PV_MORTAR_NI_MAX * PV_MORTAR_NI_MAX], t0[3 * PV_MORTAR_NI_MAX];
     double complex Kp[PV_PLATE_MAX * PV_PLATE_MAX];
 };
+
+/* Tail nodes: every mode up to M + 8, then spaced like m / 16 (F_m varies on
+ * the scale of p_m itself, and of 1 / d and |q|, which the first modes
+ * resolve), the last one Mt - 1. Each tail mode takes the cubic through its
+ * four nearest nodes (fewer at the ends). */
+static int tail_nodes(pv_mortar *mo, pv_err *err)
+{
+    const int M = mo->M, Mt = mo->Mt, nI = mo->nI;
+    int cap = Mt - M, nn = 0;
+    mo->node = malloc((size_t)cap * sizeof *mo->node);
+    if (!mo->node) return pv_fail(err, PV_ERR_RUNTIME, "out of memory for the mortar tail");
+    for (int m = M; m < Mt - 1; m += m < M + 8 ? 1 : (m / 16 > 1 ? m / 16 : 1)) mo->node[nn++] = m;
+    mo->node[nn++] = Mt - 1;
+    mo->nn = nn;
+    mo->W = calloc((size_t)nn * nI * nI, sizeof *mo->W);
+    mo->V = calloc((size_t)nn * nI, sizeof *mo->V);
+    if (!mo->W || !mo->V) return pv_fail(err, PV_ERR_RUNTIME, "out of memory for the mortar tail");
+    int j0 = 0;
+    for (int m = M; m < Mt; m++) {
+        /* the four nodes around m: node[j0] .. node[j0 + 3] */
+        while (j0 + 4 < nn && mo->node[j0 + 2] <= m) j0++;
+        int k = nn < 4 ? nn : 4;
+        double L[4];
+        for (int i = 0; i < k; i++) {
+            L[i] = 1;
+            for (int l = 0; l < k; l++)
+                if (l != i) L[i] *= (double)(m - mo->node[j0 + l]) / (mo->node[j0 + i] - mo->node[j0 + l]);
+        }
+        const double *B = mo->Bt + (size_t)(m - M) * nI;
+        for (int i = 0; i < k; i++) {
+            double *Wj = mo->W + (size_t)(j0 + i) * nI * nI, *Vj = mo->V + (size_t)(j0 + i) * nI;
+            double w = L[i] / mo->a;
+            if (w == 0) continue;
+            for (int fi = 0; fi < nI; fi++) {
+                Vj[fi] += w * B[fi];
+                for (int fj = 0; fj < nI; fj++) Wj[fi * nI + fj] += w * B[fi] * B[fj];
+            }
+        }
+    }
+    return 0;
+}
 
 pv_mortar *pv_mortar_new(const pv_layer *L, const pv_track *t, double a, int M, pv_err *err)
 {
@@ -286,14 +335,24 @@ pv_mortar *pv_mortar_new(const pv_layer *L, const pv_track *t, double a, int M, 
     pv_plate_rail_weights(t, np, mo->wr);
     pv_plate_functions(t, np, 0.0, mo->P0);
     plate_tab_init(t, np, &mo->pt);
+    if (ntail && tail_nodes(mo, err)) {
+        pv_mortar_free(mo);
+        return NULL;
+    }
     return mo;
 }
+
+void pv_mortar_tail_exact(pv_mortar *mo, int exact) { mo->exact = exact; }
+int pv_mortar_tail_nodes(const pv_mortar *mo) { return mo->nn; }
 
 void pv_mortar_free(pv_mortar *mo)
 {
     if (!mo) return;
     free(mo->Bm);
     free(mo->Bt);
+    free(mo->node);
+    free(mo->W);
+    free(mo->V);
     free(mo);
 }
 
@@ -308,8 +367,8 @@ static int solve6(double complex S[6][6], double complex R[6][3])
     for (int c = 0; c < 6; c++) {
         int piv = c;
         for (int i = c + 1; i < 6; i++)
-            if (cabs(S[i][c]) > cabs(S[piv][c])) piv = i;
-        if (!(cabs(S[piv][c]) > 0)) return -1;
+            if (pv_cabs1(S[i][c]) > pv_cabs1(S[piv][c])) piv = i;
+        if (!(pv_cabs1(S[piv][c]) > 0)) return -1;
         if (piv != c) {
             for (int j = 0; j < 6; j++) {
                 double complex t = S[c][j];
@@ -399,6 +458,23 @@ int pv_mortar_tail_at(pv_mortar *mo, double q, double omega, const double comple
         for (int c = 0; c < 3; c++)
             for (int c2 = 0; c2 < 3; c2++) Cl[c][c2] = C[((size_t)c * Mk + M - 1) * Nk + (size_t)c2 * Mk + M - 1];
     double complex Alast[3] = {0, 0, 0};
+    if (!mo->exact) {
+        for (int j = 0; j < mo->nn; j++) {
+            double complex R[6][3];
+            double k = 0;
+            if (tail_flexibility(mo, mo->node[j], q, omega, Cl, kl, R, &k, err)) return -1;
+            const double *W = mo->W + (size_t)j * nI * nI, *V = mo->V + (size_t)j * nI;
+            for (int fi = 0; fi < nI; fi++) {
+                t0[0 * nI + fi] += R[0][comp[fi]] * V[fi];
+                t0[2 * nI + fi] += R[2][comp[fi]] * V[fi];
+                for (int fj = 0; fj < nI; fj++) Ft[fi * nI + fj] += R[comp[fi]][comp[fj]] * W[fi * nI + fj];
+            }
+            if (j == mo->nn - 1)
+                for (int c = 0; c < 3; c++) Alast[c] = R[c][c] * k;
+        }
+        tail_remainder(mo, Alast, Ft);
+        return 0;
+    }
     for (int m = M; m < mo->Mt; m++) {
         double complex R[6][3];
         double k = 0;

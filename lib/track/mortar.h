@@ -107,6 +107,12 @@ size_t pv_mortar_unknowns(const pv_mortar *mo);
  * t0 as above, nI x nI and 3 x nI. */
 int pv_mortar_tail_at(pv_mortar *mo, double q, double omega, const double complex *C, int Mk,
                       double complex *Ft, double complex *t0, pv_err *err);
+/* F_m is evaluated at pv_mortar_tail_nodes(mo) of the Mt - M tail modes and
+ * interpolated between them (cubic in m; the weights of the products of the
+ * contact functions are summed once, in pv_mortar_new). exact = 1 sums every
+ * mode instead (the reference of tests/unit/test_couple_plan.c). */
+void pv_mortar_tail_exact(pv_mortar *mo, int exact);
+int pv_mortar_tail_nodes(const pv_mortar *mo);
 
 /* Writes the block into the system A (column-major, leading dimension lda)
  * and its right-hand side b. The layout it assumes of the rest: row and

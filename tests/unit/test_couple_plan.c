@@ -217,6 +217,53 @@ static void test_refuse(void)
     pv_couple_plan_free(p);
 }
 
+/* The mortar tail interpolated between its nodes against the sum over every
+ * tail mode: both embankment readings, M = 4 and 8, constant and 30 Hz loads. */
+static void test_tail_nodes(const kernels *k)
+{
+    pv_err e = {0};
+    double worst = 0;
+    int ok = 1, nodes = 0, modes = 0;
+    for (int stiff = 0; stiff < 2; stiff++)
+        for (int Mm = 4; Mm <= 8; Mm += 4) {
+            pv_embankment E;
+            make_embankment(&E, Mm, PV_TRACK_FULL, PV_SLEEPER_MORTAR);
+            if (stiff) E.layer.mu *= 10, E.layer.lambda *= 10;
+            pv_mortar *mo = pv_mortar_new(&E.layer, &E.track, E.a, Mm, &e);
+            if (!mo) {
+                ok = 0;
+                continue;
+            }
+            nodes = pv_mortar_tail_nodes(mo);
+            modes = pv_mortar_tail_modes(&E.track, E.a, Mm) - Mm;
+            for (int i = 0; i < NQ; i++)
+                for (int f0 = 0; f0 <= 30; f0 += 30) {
+                    double w = 2 * M_PI * f0 + k->q[i] * k->V;
+                    double complex Ft[2][PV_MORTAR_NI_MAX * PV_MORTAR_NI_MAX], t0[2][3 * PV_MORTAR_NI_MAX];
+                    memset(Ft, 0, sizeof Ft);
+                    memset(t0, 0, sizeof t0);
+                    for (int x = 0; x < 2; x++) {
+                        pv_mortar_tail_exact(mo, x);
+                        ok &= pv_mortar_tail_at(mo, k->q[i], w, k->C[i][0], MK, Ft[x], t0[x], &e) == 0;
+                    }
+                    double dF = 0, F = 0, dt = 0, t = 0;
+                    for (int j = 0; j < PV_MORTAR_NI_MAX * PV_MORTAR_NI_MAX; j++) {
+                        dF = pvt_max(dF, cabs(Ft[0][j] - Ft[1][j]));
+                        F = pvt_max(F, cabs(Ft[1][j]));
+                    }
+                    for (int j = 0; j < 3 * PV_MORTAR_NI_MAX; j++) {
+                        dt = pvt_max(dt, cabs(t0[0][j] - t0[1][j]));
+                        t = pvt_max(t, cabs(t0[1][j]));
+                    }
+                    worst = pvt_max(worst, pvt_max(dF / F, dt / t));
+                }
+            pv_mortar_free(mo);
+        }
+    printf("# mortar tail: %d nodes for %d modes, worst %.3g\n", nodes, modes, worst);
+    CHECK("mortar-tail-nodes-vs-every-mode", ok && worst < 1e-6, "worst %.3g of max |Ft|, |t0| (%d nodes for %d modes)",
+          worst, nodes, modes);
+}
+
 int main(void)
 {
     PVT_SUITE("couple-plan");
@@ -232,6 +279,7 @@ int main(void)
         test_reuse(&k, PV_TRACK_NONE, PV_SLEEPER_MORTAR, "track-none");
         test_reuse(&k, PV_TRACK_STRIP, PV_SLEEPER_MORTAR, "track-strip");
         test_nan(&k);
+        test_tail_nodes(&k);
     }
     kernels_free(&k);
     test_singular(PV_TRACK_NONE, PV_SLEEPER_WEAK, "track-none");
