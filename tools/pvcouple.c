@@ -40,7 +40,7 @@ static const pv_param params[] = {
     {"b_s", PV_P_DOUBLE, "1.26", PV_U_LENGTH, 1e-6, 100, NULL, "sleeper half-length"},
     {"h_s", PV_P_DOUBLE, "0.233", PV_U_LENGTH, 1e-6, 10, NULL, "sleeper height"},
     {"check", PV_P_BOOL, "y", PV_U_NONE, 1, 0, NULL,
-     "estimate the mode truncation error: solve again with half the modes (error.modes)"},
+     "also solve with half the modes (components ux.half .. pf.half): pvifft's error.modes"},
     {"rcond_warn", PV_P_DOUBLE, "1e-13", PV_U_NONE, 0, 1, NULL, "warn when the system's condition estimate falls below"},
 };
 
@@ -229,17 +229,19 @@ static void solve_case(stream *S, pv_couple_plan *plan, int M, double q, double 
     out[(nr + 1) * 4 + 2] = co->top0[2];
 }
 
+/* Components per receiver: ux uy uz pf, and with the mode check the same
+ * from the solve with half the modes (ux.half ... pf.half). */
+static size_t ncomp(const stream *S) { return S->check ? 8 : 4; }
+
 /* Solves every hydraulic case of one q: the receivers, the rail and the top
- * into out; the force reaching the ground and the condition into fz, rcq;
- * with the mode check, per receiver the largest |u_M - u_{M/2}| over its
- * components and cases relative to its largest |u_M| into em. */
+ * into out; the force reaching the ground and the condition into fz, rcq. */
 static void solve_q(stream *S, double q, double w, const pv_frame *fc, const pv_frame *fr,
-                    double complex *out, double *fz, double *rcq, double *em)
+                    double complex *out, double *fz, double *rcq)
 {
-    size_t nrec = S->nr + 2;
+    size_t nrec = S->nr + 2, nc = ncomp(S);
     for (size_t h = 0; h < S->nh; h++) {
         pv_couple_out co;
-        solve_case(S, S->plan, S->E.M, q, w, fc, fr, h, out + h * nrec * 4, &co);
+        solve_case(S, S->plan, S->E.M, q, w, fc, fr, h, S->outc, &co);
         if (co.rcond < S->rwarn && !S->warned) {
             fprintf(stderr, "pvcouple: warning: coupling system poorly conditioned at q=%g "
                             "(rcond %.2g); results there may be inaccurate\n", q, co.rcond);
@@ -247,18 +249,12 @@ static void solve_q(stream *S, double q, double w, const pv_frame *fc, const pv_
         }
         fz[h] = creal(co.Fz_ground);
         rcq[h] = co.rcond;
-        if (S->check) solve_case(S, S->check, S->Mc, q, w, fc, fr, h, S->outc + h * nrec * 4, &co);
-    }
-    if (!S->check) return;
-    for (size_t r = 0; r < nrec; r++) {
-        double dmax = 0, umax = 0;
-        for (size_t h = 0; h < S->nh; h++)
-            for (int i = 0; i < 4; i++) {
-                size_t k = (h * nrec + r) * 4 + i;
-                dmax = fmax(dmax, cabs(out[k] - S->outc[k]));
-                umax = fmax(umax, cabs(out[k]));
-            }
-        em[r] = umax > 0 ? dmax / umax : 0;
+        for (size_t r = 0; r < nrec; r++)
+            for (int i = 0; i < 4; i++) out[(h * nrec + r) * nc + (size_t)i] = S->outc[r * 4 + i];
+        if (!S->check) continue;
+        solve_case(S, S->check, S->Mc, q, w, fc, fr, h, S->outc, &co);
+        for (size_t r = 0; r < nrec; r++)
+            for (int i = 0; i < 4; i++) out[(h * nrec + r) * nc + 4 + (size_t)i] = S->outc[r * 4 + i];
     }
 }
 
@@ -279,8 +275,8 @@ static void put_receivers(const stream *S, pv_frame *fo)
     zs[nr] = zs[nr + 1] = -S->E.layer.d;
     pv_meta_put_list(&fo->meta, PV_KEY_RECEIVERS_Y, ys, nrec);
     pv_meta_put_list(&fo->meta, PV_KEY_RECEIVERS_Z, zs, nrec);
-    static const char *const comp4[4] = {"ux", "uy", "uz", "pf"};
-    pv_frame_set_axis_labels(fo, 1, "component", 4, comp4);
+    static const char *const comp8[8] = {"ux", "uy", "uz", "pf", "ux.half", "uy.half", "uz.half", "pf.half"};
+    pv_frame_set_axis_labels(fo, 1, "component", ncomp(S), comp8);
     for (size_t r = 0; r < nrec; r++) {
         names[r] = buf + PV_RECEIVER_NAME_MAX * r;
         if (r < nr) pv_receiver_name(names[r], S->rc0[r].y, S->rc0[r].z);
@@ -295,8 +291,7 @@ static void put_receivers(const stream *S, pv_frame *fo)
 
 /* The coupled frame's metadata: the kernel's case, the receivers, the
  * embankment and track, and the per-q diagnostics of the solve. */
-static void put_meta(const stream *S, const pv_frame *fc, const double *fz, const double *rcq,
-                     const double *em, pv_frame *fo)
+static void put_meta(const stream *S, const pv_frame *fc, const double *fz, const double *rcq, pv_frame *fo)
 {
     const pv_embankment *E = &S->E;
     copy_case_meta(&fo->meta, &fc->meta);
@@ -314,10 +309,8 @@ static void put_meta(const stream *S, const pv_frame *fc, const double *fz, cons
      * newton of axle load, and the condition estimate of the solve */
     pv_meta_put_list(&fo->meta, "couple.fz_ground", fz, S->nh);
     pv_meta_put_list(&fo->meta, "couple.rcond", rcq, S->nh);
-    if (S->check) { /* per receiver: this q's mode-truncation estimate (docs/ACCURACY.md) */
-        pv_meta_put_list(&fo->meta, PV_KEY_ERROR_MODES_Q, em, S->nr + 2);
-        pv_meta_set(&fo->meta, "error.modes.check", "%d against %d modes", S->E.M, S->Mc);
-    }
+    if (S->check) /* the .half components: pvifft's error.modes (docs/ACCURACY.md) */
+        pv_meta_set(&fo->meta, PV_KEY_HALF_MODES, "%d", S->Mc);
     pv_meta_set(&fo->meta, "track", "%s", (const char *[]){"full", "none", "strip"}[E->track.kind]);
     pv_meta_set(&fo->meta, "track.sleeper", "%s", (const char *[]){"weak", "literal", "mortar"}[E->track.sleeper]);
     if (E->track.kind == PV_TRACK_FULL && E->track.sleeper == PV_SLEEPER_MORTAR) {
@@ -348,12 +341,11 @@ static void couple_q(stream *S, const pv_args *a, pv_frame *fc, pv_frame *fr, pv
     else free(rcs);
     check_frames(S, &gc, fc, fr, what);
     pv_frame fo;
-    if (pv_frame_init(&fo, PV_KIND_COUPLED, PV_C128, 4 * (S->nr + 2) * S->nh, &err)) pv_tool_die(&tool, &err);
+    if (pv_frame_init(&fo, PV_KIND_COUPLED, PV_C128, ncomp(S) * (S->nr + 2) * S->nh, &err))
+        pv_tool_die(&tool, &err);
     double fz[PV_HYD_COUNT], rcq[PV_HYD_COUNT];
-    double *em = pv_tool_alloc(&tool, S->nr + 2, sizeof *em);
-    solve_q(S, qf.q, qf.omega, fc, fr, fo.data, fz, rcq, em);
-    put_meta(S, fc, fz, rcq, em, &fo);
-    free(em);
+    solve_q(S, qf.q, qf.omega, fc, fr, fo.data, fz, rcq);
+    put_meta(S, fc, fz, rcq, &fo);
     if (pv_write(S->wr, &fo, &err)) pv_tool_die(&tool, &err);
     pv_frame_free(&fo);
 }

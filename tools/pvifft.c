@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "casemeta.h"
+#include "errest.h"
 #include "chainframe.h"
 #include "chainkeys.h"
 #include "limits.h"
@@ -19,12 +20,13 @@ static const pv_param params[] = {
      "outputs: ux uy uz (m), vx vy vz (m/s), ax ay az (m/s^2), pf (Pa); comma list"},
     {"kind", PV_P_CHOICE, "history", PV_U_NONE, 1, 0, "history|spectrum|both",
      "time histories, the receiver spectrum, or both (two frames)"},
-    {"pad", PV_P_INT, "2", PV_U_NONE, 1, 64, NULL, "zero padding factor in q: dt = T / (pad nq)"},
+    {"pad", PV_P_INT, "0", PV_U_NONE, 0, 64, NULL,
+     "zero padding factor in q: dt = T / (pad nq); 0: doubled from 2 until the peaks' sampling error < tol/4"},
     {"align", PV_P_CHOICE, "train", PV_U_NONE, 1, 0, "first|train",
      "window from -T/2 (first axle at its centre) or centred on the whole train's passage"},
     {"harmonic", PV_P_INT, "-1", PV_U_NONE, -1, 1000, NULL, "use only this harmonic (-1: sum all)"},
-    {"edge", PV_P_DOUBLE, "1e-3", PV_U_NONE, 0, 1, NULL,
-     "warn when |value| near the window edges exceeds this fraction of its peak"},
+    {"edge", PV_P_DOUBLE, "0", PV_U_NONE, 0, 1, NULL,
+     "warn when the wrap-around estimate (error.window) exceeds this fraction of the peak (0: tol / 2)"},
     {"warn", PV_P_BOOL, "y", PV_U_NONE, 1, 0, NULL, "print window warnings on stderr"},
     {"compress", PV_P_INT, "0", PV_U_NONE, 0, 9, NULL, "deflate level of the output (0: store)"},
 };
@@ -53,6 +55,7 @@ static const char *const in_axes[] = {"component", "receiver", "hydraulic", "har
 typedef struct {
     char name[8];
     int base;  /* index on the input component axis */
+    int half;  /* index of the base's ".half" component (pvcouple check=y); -1: none */
     int deriv; /* 0, 1, 2 */
     char group; /* u, v, a, p: quantities of one unit */
 } outcomp;
@@ -67,6 +70,7 @@ typedef struct {
     double *omega;     /* nk */
     pv_frame first;    /* metadata source */
     pv_axis comp, recv, hyd;
+    unsigned char *ground; /* per receiver: in the ground (receivers.z >= 0), not on the embankment */
 } collected;
 
 static double nan_max(double a, double b) { return isnan(a) || isnan(b) ? NAN : a > b ? a : b; }
@@ -143,6 +147,17 @@ static void take_first(collected *c, pv_frame *f, frame_info *fi, long qcount, c
     c->L = pv_tool_alloc(&tool, c->nq * c->per, sizeof *c->L);
     c->recv = fi->ca.ax[1];
     c->hyd = fi->ca.ax[2];
+    /* the warnings speak of the ground's receivers; the rail and the
+     * embankment top (z < 0) get their estimates but no warning */
+    c->ground = pv_tool_alloc(&tool, c->nr, 1);
+    double *zs = NULL;
+    size_t nz = 0;
+    pv_err err = {0};
+    int zok = pv_meta_get(&f->meta, PV_KEY_RECEIVERS_Z) &&
+              !pv_meta_get_list(&f->meta, PV_KEY_RECEIVERS_Z, &zs, &nz, &err) && nz == c->nr;
+    for (size_t r = 0; r < c->nr; r++)
+        c->ground[r] = !zok || zs[r] >= 0;
+    free(zs);
     memset(fi->ca.ax, 0, 3 * sizeof fi->ca.ax[0]);
     c->first = *f; /* its metadata is the output's source */
     memset(f, 0, sizeof *f);
@@ -288,6 +303,9 @@ static size_t parse_components(const char *text, const pv_axis *comp, outcomp *o
             if (strcmp(oc[j].name, t) == 0)
                 pv_tool_fail(&tool, PV_ERR_USAGE, "component '%s' given twice", t);
         o->base = b;
+        char hname[16];
+        snprintf(hname, sizeof hname, "%s.half", base);
+        o->half = pv_axis_find_label(comp, hname);
         n++;
     }
     if (n == 0)
@@ -338,9 +356,9 @@ static void warn_window(const double *u, size_t N, const outcomp *oc, size_t noc
         int g = (int)(strchr(groups, o->group) - groups);
         const double *x = u + N * s;
         double pk = fabs(x[pv_argmax_abs(x, N)]);
-        if (!(pk > 1e-3 * gpeak[g]))
-            continue; /* a series at round-off (uy on the centre line) */
-        double r = pv_edge_ratio(x, N, 0.025);
+        if (!(pk > 1e-3 * gpeak[g]) || !c->ground[(s / noc) % c->nr])
+            continue; /* a series at round-off (uy on the centre line), or on the embankment */
+        double r = pv_err_window(x, N);
         if (r > worst) {
             worst = r;
             wname = o->name;
@@ -358,8 +376,8 @@ static void warn_window(const double *u, size_t N, const outcomp *oc, size_t noc
     size_t l = 0;
     if (edge_bad)
         l += (size_t)snprintf(msg + l, sizeof msg - l,
-                              "|%s| at %s (%s) in the outer 2.5%% of the window reaches %.2g of its peak "
-                              "(wrap-around)", wname, c->recv.labels[wr], c->hyd.labels[wh], worst);
+                              "the wrap-around at %s (%s) is estimated at %.2g of |%s|'s peak",
+                              c->recv.labels[wr], c->hyd.labels[wh], worst, wname);
     if (fit_bad)
         l += (size_t)snprintf(msg + l, sizeof msg - l,
                               "%sthe train's passage (0 .. %.3g s) is not inside the middle 60%% of the "
@@ -368,30 +386,146 @@ static void warn_window(const double *u, size_t N, const outcomp *oc, size_t noc
                     "pvkernel%s\n", tool.name, T, msg, fit_bad ? " or use align=train" : "");
 }
 
-static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
-                    const pv_args *a, pv_frame *out)
+/* The series against the same series from the .half components: the largest
+ * |u_half(t)| into *pk_half, and max over t of |u(t) - u_half(t)| returned;
+ * c0 holds the series' complex history (constant part) and ch (harmonic
+ * part), both kept. */
+static double half_distance(pv_ifft *p, const collected *c, const outcomp *o, size_t r, size_t h, int hsel,
+                            const double complex *c0, const double complex *ch, double complex *tmp, size_t N,
+                            double *pk_half)
+{
+    double complex *acc = pv_tool_alloc(&tool, N, sizeof *acc);
+    for (size_t k = 0; k < c->nk; k++) {
+        if (hsel >= 0 && (size_t)hsel != k)
+            continue;
+        size_t off = (size_t)o->half + c->nc * (r + c->nr * (h + c->nh * k));
+        pv_ifft_apply(p, c->L + off, c->per, c->omega[k], o->deriv, tmp);
+        for (size_t j = 0; j < N; j++)
+            acc[j] += tmp[j];
+    }
+    double d = 0, pk = 0;
+    for (size_t j = 0; j < N; j++) {
+        d = fmax(d, fabs(creal(c0[j]) + creal(ch[j]) - creal(acc[j])));
+        pk = fmax(pk, fabs(creal(acc[j])));
+    }
+    free(acc);
+    *pk_half = pk;
+    return d;
+}
+
+/* The series' q spectrum X(q_n) = sum_h L_h(q_n) (-i w)^k, w = Omega_h + q_n V. */
+static void series_spectrum(const collected *c, const outcomp *o, size_t r, size_t h, int hsel,
+                            double complex *X)
+{
+    for (size_t n = 0; n < c->nq; n++) {
+        double complex v = 0;
+        for (size_t k = 0; k < c->nk; k++) {
+            if (hsel >= 0 && (size_t)hsel != k)
+                continue;
+            double complex x = c->L[n * c->per + (size_t)o->base + c->nc * (r + c->nr * (h + c->nh * k))];
+            if (o->deriv > 0) {
+                double complex m = -I * (c->omega[k] + c->q[n] * c->V);
+                x *= o->deriv == 1 ? m : m * m;
+            }
+            v += x;
+        }
+        X[n] = v;
+    }
+}
+
+/* The a-posteriori error estimates of each receiver (errest.h), the worst
+ * over its components and cases (series at round-off, below 1e-3 of their
+ * quantity's largest peak, aside), as metadata lists over the receiver axis;
+ * a warning when their sum exceeds the tol= the stream was computed for. */
+static void estimate_errors(const collected *c, const outcomp *oc, size_t noc, int hsel, const double *u,
+                            const double *dhalf, size_t N, const double *gpeak, int warn, pv_frame *out)
+{
+    enum { E_WIN, E_QMAX, E_SAMP, E_MODES, E_SUM, E_HIST, NE };
+    static const char *const key[NE] = {"error.window", "error.qmax",     "error.sampling",
+                                        "error.modes",  "error.estimate", "error.modes.history"};
+    const size_t nser = noc * c->nr * c->nh;
+    const char groups[] = "uvap";
+    double quad = 0;
+    const char *qtext = pv_meta_get(&c->first.meta, PV_KEY_ERROR_QUADRATURE);
+    if (qtext && pv_meta_get_double(&c->first.meta, PV_KEY_ERROR_QUADRATURE, &quad))
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "'%s' is not a number", PV_KEY_ERROR_QUADRATURE);
+    double *e = pv_tool_alloc(&tool, NE * c->nr, sizeof *e);
+    double complex *X = pv_tool_alloc(&tool, c->nq, sizeof *X);
+    int have_modes = 1;
+    for (size_t h = 0; h < c->nh; h++)
+        for (size_t r = 0; r < c->nr; r++)
+            for (size_t o = 0; o < noc; o++) {
+                const double *x = u + N * (o + noc * (r + c->nr * h));
+                double pk = fabs(x[pv_argmax_abs(x, N)]);
+                int g = (int)(strchr(groups, oc[o].group) - groups);
+                if (!(pk > 1e-3 * gpeak[g]))
+                    continue;
+                series_spectrum(c, &oc[o], r, h, hsel, X);
+                size_t sr = o + noc * (r + c->nr * h);
+                double dh = dhalf[sr], pkh = dhalf[nser + sr];
+                have_modes &= dh >= 0;
+                double v[NE] = {pv_err_window(x, N), pv_err_qmax(X, c->nq, c->dq, pk), pv_err_sampling(x, N),
+                                dh >= 0 ? fabs(pk - pkh) / pk : 0, 0, dh >= 0 ? dh / pk : 0};
+                for (int i = 0; i < NE; i++)
+                    e[i * c->nr + r] = fmax(e[i * c->nr + r], v[i]);
+            }
+    size_t worst = c->nr;
+    for (size_t r = 0; r < c->nr; r++) {
+        double sum = quad;
+        for (int i = 0; i < E_SUM; i++)
+            sum += e[i * c->nr + r];
+        e[E_SUM * c->nr + r] = sum;
+        if (c->ground[r] && (worst == c->nr || sum > e[E_SUM * c->nr + worst]))
+            worst = r;
+    }
+    for (int i = 0; i < NE; i++)
+        if ((i != E_MODES && i != E_HIST) || have_modes)
+            pv_meta_put_list(&out->meta, key[i], e + i * c->nr, c->nr);
+    if (!have_modes)
+        pv_meta_set(&out->meta, "error.modes", "unknown (no .half components in the stream: pvcouple check=n, "
+                                               "or not pvcouple's)");
+    pv_meta_set(&out->meta, "error.parts", "estimate = window + qmax + sampling%s%s (docs/ACCURACY.md)",
+                have_modes ? " + modes" : "", qtext ? " + quadrature" : "");
+    double tol = 0;
+    if (warn && worst < c->nr && pv_meta_get(&c->first.meta, PV_KEY_TOL) &&
+        !pv_meta_get_double(&c->first.meta, PV_KEY_TOL, &tol) && e[E_SUM * c->nr + worst] > tol)
+        fprintf(stderr, "%s: warning: estimated error %.2g at %s exceeds tol=%g (window %.2g, qmax %.2g, "
+                        "sampling %.2g, modes %.2g, quadrature %.2g)\n", tool.name, e[E_SUM * c->nr + worst],
+                c->recv.labels[worst], tol, e[E_WIN * c->nr + worst], e[E_QMAX * c->nr + worst],
+                e[E_SAMP * c->nr + worst], e[E_MODES * c->nr + worst], quad);
+    free(e);
+    free(X);
+}
+
+/* Every series of the output at one padding: the frame's payload u, per
+ * series the half-modes distance (dhalf), per quantity the peaks and the
+ * constant part's imaginary residue. */
+typedef struct {
+    pv_ifft *p;
+    size_t N;
+    double *dhalf;
+    double im_max[4], abs_max[4], peak[4];
+} transformed;
+
+static void transform_all(const collected *c, const outcomp *oc, size_t noc, int hsel, size_t pad, double t0,
+                          pv_frame *out, transformed *tr)
 {
     pv_err err = {0};
-    size_t pad = (size_t)pv_get_int(a, "pad");
-    double T = 2 * M_PI / (c->dq * c->V);
-    double Ltrain = 0;
-    pv_meta_get_double(&c->first.meta, "train.length", &Ltrain);
-    double t0 = pv_get_choice(a, "align") == 1 ? Ltrain / (2 * c->V) - T / 2 : -T / 2;
-    pv_ifft *p = pv_ifft_new(c->nq, pad, c->q[0], c->dq, c->V, t0, &err);
-    if (!p)
+    memset(tr, 0, sizeof *tr);
+    tr->p = pv_ifft_new(c->nq, pad, c->q[0], c->dq, c->V, t0, &err);
+    if (!tr->p)
         pv_tool_die(&tool, &err);
-    size_t N = pv_ifft_len(p);
+    size_t N = tr->N = pv_ifft_len(tr->p);
     double complex *c0 = pv_tool_alloc(&tool, N, sizeof *c0), *ch = pv_tool_alloc(&tool, N, sizeof *ch),
                    *tmp = pv_tool_alloc(&tool, N, sizeof *tmp);
     if (pv_frame_init(out, PV_KIND_HISTORY, PV_F64, N * noc * c->nr * c->nh, &err))
         pv_tool_die(&tool, &err);
     double *u = out->data;
+    /* per series: max |u - u_half| over time and the largest |u_half|, the
+     * half-modes solution (-1: none) */
+    size_t nser = noc * c->nr * c->nh;
+    double *dhalf = tr->dhalf = pv_tool_alloc(&tool, 2 * nser, sizeof *dhalf);
     const char groups[] = "uvap";
-    double im_max[4] = {0}, abs_max[4] = {0}, peak[4] = {0};
-    int have_const = 0, have_harm = 0;
-    for (size_t k = 0; k < c->nk; k++)
-        if (hsel < 0 || (size_t)hsel == k)
-            *(c->omega[k] == 0 ? &have_const : &have_harm) = 1;
     for (size_t h = 0; h < c->nh; h++)
         for (size_t r = 0; r < c->nr; r++)
             for (size_t o = 0; o < noc; o++) {
@@ -401,21 +535,75 @@ static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
                     if (hsel >= 0 && (size_t)hsel != k)
                         continue;
                     size_t off = (size_t)oc[o].base + c->nc * (r + c->nr * (h + c->nh * k));
-                    pv_ifft_apply(p, c->L + off, c->per, c->omega[k], oc[o].deriv, tmp);
+                    pv_ifft_apply(tr->p, c->L + off, c->per, c->omega[k], oc[o].deriv, tmp);
                     double complex *acc = c->omega[k] == 0 ? c0 : ch;
                     for (size_t j = 0; j < N; j++)
                         acc[j] += tmp[j];
                 }
                 int g = (int)(strchr(groups, oc[o].group) - groups);
                 double *dst = u + N * (o + noc * (r + c->nr * h));
+                size_t sr = o + noc * (r + c->nr * h);
+                dhalf[sr] = dhalf[nser + sr] = -1;
+                if (oc[o].half >= 0)
+                    dhalf[sr] = half_distance(tr->p, c, &oc[o], r, h, hsel, c0, ch, tmp, N, &dhalf[nser + sr]);
                 for (size_t j = 0; j < N; j++) {
                     dst[j] = creal(c0[j]) + creal(ch[j]);
                     /* maxima that keep a NaN (fmax drops it); pv_write refuses it then */
-                    im_max[g] = nan_max(im_max[g], fabs(cimag(c0[j])));
-                    abs_max[g] = nan_max(abs_max[g], cabs(c0[j]));
-                    peak[g] = nan_max(peak[g], fabs(dst[j]));
+                    tr->im_max[g] = nan_max(tr->im_max[g], fabs(cimag(c0[j])));
+                    tr->abs_max[g] = nan_max(tr->abs_max[g], cabs(c0[j]));
+                    tr->peak[g] = nan_max(tr->peak[g], fabs(dst[j]));
                 }
             }
+    free(c0);
+    free(ch);
+    free(tmp);
+}
+
+/* The largest peak-sampling estimate over the series that are not round-off. */
+static double worst_sampling(const collected *c, const outcomp *oc, size_t noc, const double *u, size_t N,
+                             const double *gpeak)
+{
+    const char groups[] = "uvap";
+    double w = 0;
+    for (size_t s = 0; s < noc * c->nr * c->nh; s++) {
+        const double *x = u + N * s;
+        int g = (int)(strchr(groups, oc[s % noc].group) - groups);
+        if (fabs(x[pv_argmax_abs(x, N)]) > 1e-3 * gpeak[g])
+            w = fmax(w, pv_err_sampling(x, N));
+    }
+    return w;
+}
+
+/* pad=0 (auto): from 2, doubled (up to 64) while the peaks' sampling
+ * estimate exceeds a quarter of the stream's tol (5e-3 without one). */
+static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
+                    const pv_args *a, pv_frame *out)
+{
+    size_t pad = (size_t)pv_get_int(a, "pad");
+    int autopad = pad == 0;
+    double T = 2 * M_PI / (c->dq * c->V);
+    double Ltrain = 0;
+    pv_meta_get_double(&c->first.meta, "train.length", &Ltrain);
+    double t0 = pv_get_choice(a, "align") == 1 ? Ltrain / (2 * c->V) - T / 2 : -T / 2;
+    double tol = 5e-3;
+    if (pv_meta_get(&c->first.meta, PV_KEY_TOL) && pv_meta_get_double(&c->first.meta, PV_KEY_TOL, &tol))
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "'%s' is not a number", PV_KEY_TOL);
+    transformed tr;
+    for (pad = autopad ? 2 : pad;; pad *= 2) {
+        transform_all(c, oc, noc, hsel, pad, t0, out, &tr);
+        if (!autopad || pad >= 64 || worst_sampling(c, oc, noc, out->data, tr.N, tr.peak) <= tol / 4)
+            break;
+        pv_frame_free(out);
+        pv_ifft_free(tr.p);
+        free(tr.dhalf);
+    }
+    pv_ifft *p = tr.p;
+    size_t N = tr.N;
+    double *u = out->data, *dhalf = tr.dhalf, *im_max = tr.im_max, *abs_max = tr.abs_max, *peak = tr.peak;
+    int have_const = 0, have_harm = 0;
+    for (size_t k = 0; k < c->nk; k++)
+        if (hsel < 0 || (size_t)hsel == k)
+            *(c->omega[k] == 0 ? &have_const : &have_harm) = 1;
     pv_frame_set_axis(out, 1, "t", N, t0, pv_ifft_dt(p), "s");
     set_common_axes(out, c, oc, noc);
     double resid = 0;
@@ -437,11 +625,11 @@ static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
     if (hsel >= 0)
         pv_meta_set(&out->meta, "ifft.harmonic.index", "%d", hsel);
     pv_meta_set(&out->meta, "units", "ux uy uz: m, vx vy vz: m/s, ax ay az: m/s^2, pf: Pa");
+    estimate_errors(c, oc, noc, hsel, u, dhalf, N, peak, pv_get_bool(a, "warn"), out);
+    free(dhalf);
     if (pv_get_bool(a, "warn"))
-        warn_window(u, N, oc, noc, c, peak, pv_get_double(a, "edge"), t0, T);
-    free(c0);
-    free(ch);
-    free(tmp);
+        warn_window(u, N, oc, noc, c, peak, pv_get_double(a, "edge") > 0 ? pv_get_double(a, "edge") : tol / 2,
+                    t0, T);
     pv_ifft_free(p);
 }
 
@@ -555,6 +743,7 @@ int main(int argc, char **argv)
     pv_axis_free(&c.hyd);
     free(c.q);
     free(c.L);
+    free(c.ground);
     free(c.omega);
     pv_args_free(a);
     pv_tool_finish(&tool);

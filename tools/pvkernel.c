@@ -12,6 +12,7 @@
 #include "ground.h"
 #include "limits.h"
 #include "qstream.h"
+#include "resolution.h"
 #include "tool.h"
 
 static const pv_param params[] = {
@@ -33,18 +34,22 @@ static const pv_param params[] = {
     {"speed", PV_P_DOUBLE, "250km/h", PV_U_SPEED, PV_SPEED_MIN, PV_SPEED_MAX, NULL, "train speed V"},
     {"f0", PV_P_DOUBLE, "0", PV_U_FREQ, -PV_LOAD_FREQ_MAX, PV_LOAD_FREQ_MAX, NULL,
      "load frequency (0: constant load); w = 2 pi f0 + q V"},
+    {"tol", PV_P_DOUBLE, "5e-3", PV_U_NONE, PV_TOL_MIN, PV_TOL_MAX, NULL,
+     "relative accuracy asked: sets modes, accuracy, window and the q extent not given (docs/ACCURACY.md)"},
     {"window", PV_P_DOUBLE, "0", PV_U_TIME, 0, 1e5, NULL,
-     "time window T: dq = 2 pi / (V T); 0: 300 m / V + 4 s (a 150 m train, its decay, no wrap-around)"},
-    {"fmax", PV_P_DOUBLE, "80", PV_U_FREQ, 1e-3, 1e5, NULL, "receiver frequencies covered around f0"},
-    {"nq", PV_P_INT, "0", PV_U_NONE, 0, PV_NQ_MAX, NULL, "q samples (0: from window and fmax)"},
+     "time window T: dq = 2 pi / (V T); 0: from tol (a 150 m train and its decay)"},
+    {"fmax", PV_P_DOUBLE, "", PV_U_FREQ, 1e-3, 1e5, NULL,
+     "receiver frequencies covered around f0 (q grid: |q| < 2 pi fmax / V, nq a power of two); unset: from tol"},
+    {"nq", PV_P_INT, "0", PV_U_NONE, 0, PV_NQ_MAX, NULL, "q samples (0: from window and the q extent)"},
     {"q", PV_P_LIST, "", PV_U_WAVENUMBER, -1e6, 1e6, NULL, "explicit q values instead of the grid"},
     {"symmetry", PV_P_CHOICE, "auto", PV_U_NONE, 1, 0, "auto|none",
      "auto: a constant load (f0 = 0) on the grid computes and carries q > 0 only (H(-q) = conj H(q)); none: every q"},
     {"shard", PV_P_INT, "0", PV_U_NONE, 0, 1 << 20, NULL, "this process's block of the q grid (0-based)"},
     {"shards", PV_P_INT, "1", PV_U_NONE, 1, 1 << 20, NULL, "number of contiguous q blocks"},
     {"ae", PV_P_DOUBLE, "4", PV_U_LENGTH, 1e-3, 1e4, NULL, "embankment half-width a_e (footprint |y| < a_e)"},
-    {"modes", PV_P_INT, "32", PV_U_NONE, 1, 1024, NULL, "transverse modes m = 0..modes-1"},
-    {"accuracy", PV_P_INT, "2", PV_U_NONE, 1, 4, NULL, "p quadrature level (2: ~1e-9 of max |C|)"},
+    {"modes", PV_P_INT, "", PV_U_NONE, 1, 1024, NULL, "transverse modes m = 0..modes-1 (unset: from tol, 8 at 3e-3)"},
+    {"accuracy", PV_P_INT, "", PV_U_NONE, 1, 4, NULL,
+     "p quadrature level (1: ~1e-5, 2: ~1e-9 of max |C|; unset: from tol)"},
     {"hydraulic", PV_P_STRING, "permeable,impermeable", PV_U_NONE, 1, 0, NULL,
      "cases: permeable, impermeable (w_z = 0), impermeable-dpdz (paper), all"},
     {"y", PV_P_LIST, "0", PV_U_LENGTH, -1e4, 1e4, NULL, "surface receiver offsets from the centre line"},
@@ -92,6 +97,9 @@ typedef struct {
     double *qs;    /* the q values of the whole grid (owned) */
     size_t nq;
     double dq;     /* grid spacing; 0 for an explicit q list */
+    double tol;
+    pv_resolution res; /* what tol asks for */
+    double quad_err;   /* error.quadrature: the sampled q at accuracy + 1 (-1: not estimated) */
     int half;      /* qs holds the q > 0 half of the grid (q.half=conj) */
     size_t shard, shards, q_lo, q_hi; /* this process's block [q_lo, q_hi) */
 } job;
@@ -157,6 +165,8 @@ static void put_common(pv_frame *f, const job *jb, double q, size_t iq)
                     .shard = (long)jb->shard, .shards = (long)jb->shards, .half = jb->half};
     pv_meta_put_qframe(&f->meta, &qf);
     pv_meta_set(&f->meta, "convention", "exp(i(qx+py-wt)), z down, tractions on the ground");
+    pv_meta_set(&f->meta, PV_KEY_TOL, "%.17g", jb->tol);
+    if (jb->quad_err >= 0) pv_meta_set(&f->meta, PV_KEY_ERROR_QUADRATURE, "%.3g", jb->quad_err);
     pv_tool_history(&tool, f);
     pv_case_stamp(&f->meta);
 }
@@ -262,8 +272,10 @@ static void parse_case(const pv_args *a, job *jb)
     gc->V = pv_get_double(a, "speed");
     gc->Omega = 2 * M_PI * pv_get_double(a, "f0");
     gc->proj.a = pv_get_double(a, "ae");
-    gc->proj.M = (int)pv_get_int(a, "modes");
-    gc->proj.accuracy = (int)pv_get_int(a, "accuracy");
+    jb->tol = pv_get_double(a, "tol");
+    pv_resolution_for(jb->tol, &gc->soil, gc->V, gc->Omega, &jb->res);
+    gc->proj.M = pv_is_set(a, "modes") ? (int)pv_get_int(a, "modes") : jb->res.modes;
+    gc->proj.accuracy = pv_is_set(a, "accuracy") ? (int)pv_get_int(a, "accuracy") : jb->res.accuracy;
     if (pv_parse_hydraulic_list(pv_get_string(a, "hydraulic"), gc->hyd, &gc->nhyd, &err))
         pv_tool_die(&tool, &err);
     jb->raw = pv_get_bool(a, "raw");
@@ -319,8 +331,18 @@ static void make_grid(const pv_args *a, job *jb)
     } else {
         pv_qgrid grid = {0};
         double T = pv_get_double(a, "window");
-        if (T == 0) T = 300.0 / gc->V + 4.0;
-        if (pv_qgrid_default(gc->V, T, pv_get_double(a, "fmax"), &grid, &err)) pv_tool_die(&tool, &err);
+        if (T == 0) T = jb->res.window;
+        if (pv_is_set(a, "fmax")) {
+            if (pv_qgrid_default(gc->V, T, pv_get_double(a, "fmax"), &grid, &err)) pv_tool_die(&tool, &err);
+        } else { /* tol's q extent, on an FFT-friendly even count */
+            grid.dq = 2 * M_PI / (gc->V * T);
+            double need = 2 * jb->res.qmax / grid.dq;
+            if (!(need <= (double)PV_NQ_MAX))
+                pv_tool_fail(&tool, PV_ERR_USAGE, "window=%g s and |q| < %g 1/m need %.3g q samples, more "
+                             "than the %ld allowed: shorten window or raise tol", T, jb->res.qmax, need,
+                             (long)PV_NQ_MAX);
+            grid.nq = pv_smooth_even((size_t)ceil(need));
+        }
         if (pv_get_int(a, "nq") > 0) grid.nq = (size_t)pv_get_int(a, "nq");
         nq = grid.nq;
         jb->dq = grid.dq;
@@ -442,6 +464,44 @@ static void run_block(work *wk, pthread_t *th, int nb, int nth, const job *jb, s
         if (wk[t].rc) pv_tool_die(&tool, &wk[t].err);
 }
 
+static double rel_diff(const double complex *x, const double complex *ref, size_t n)
+{
+    double d = 0, m = 0;
+    for (size_t i = 0; i < n; i++) {
+        d = fmax(d, cabs(x[i] - ref[i]));
+        m = fmax(m, cabs(ref[i]));
+    }
+    return m > 0 ? d / m : 0;
+}
+
+/* error.quadrature: three q of the whole grid (its ends and middle, the same
+ * for every shard) at the next quadrature level; the largest difference of
+ * the compliance, and of each receiver's functions, relative to its largest
+ * entry. Level 4, the finest, is not estimated (-1). */
+static double estimate_quadrature(const job *jb, size_t lenC, size_t lenR)
+{
+    const pv_ground_case *gc = &jb->gc;
+    if (gc->proj.accuracy >= 4) return -1;
+    pv_ground_case fine = *gc;
+    fine.proj.accuracy = gc->proj.accuracy + 1;
+    double complex *C = pv_tool_alloc(&tool, 2 * lenC, sizeof *C), *R = pv_tool_alloc(&tool, 2 * lenR + 1, sizeof *R);
+    size_t pick[3] = {0, jb->nq / 2, jb->nq - 1}, per = 4 * pv_proj_size(gc->proj.M);
+    double worst = 0;
+    for (int i = 0; i < 3; i++) {
+        if (i > 0 && pick[i] == pick[i - 1]) continue;
+        pv_err err = {0};
+        double q = jb->qs[pick[i]];
+        if (pv_ground_at(gc, q, C, R, NULL, &err) || pv_ground_at(&fine, q, C + lenC, R + lenR, NULL, &err))
+            pv_tool_die(&tool, &err);
+        worst = fmax(worst, rel_diff(C, C + lenC, lenC));
+        for (size_t r = 0; r < lenR / per; r++) /* per receiver and case */
+            worst = fmax(worst, rel_diff(R + r * per, R + lenR + r * per, per));
+    }
+    free(C);
+    free(R);
+    return worst;
+}
+
 /* Computes this shard's q block, nth at a time, writing each q's frames in order. */
 static void run(const pv_args *a, const job *jb)
 {
@@ -452,6 +512,7 @@ static void run(const pv_args *a, const job *jb)
     int nth = (int)pv_get_int(a, "threads");
     if ((size_t)nth > nblock) nth = nblock ? (int)nblock : 1; /* idle threads buy nothing */
     check_address_space(nth, lenC, lenR);
+    ((job *)jb)->quad_err = jb->raw ? -1 : estimate_quadrature(jb, lenC, lenR);
     work *wk = pv_tool_alloc(&tool, (size_t)nth, sizeof *wk);
     for (int t = 0; t < nth; t++) {
         wk[t].jb = jb;

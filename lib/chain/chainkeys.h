@@ -25,7 +25,7 @@
 #define PV_KEY_TRAIN_LENGTH "train.length"
 #define PV_KEY_CASE_ID "case.id"
 /* a-posteriori error estimates (docs/ACCURACY.md) */
-#define PV_KEY_ERROR_MODES_Q "error.modes.q" /* per q frame, per receiver: |u_M - u_M/2| / |u_M| */
+#define PV_KEY_HALF_MODES "couple.half_modes" /* the modes of the .half components (pvcouple check=y) */
 #define PV_KEY_ERROR_QUADRATURE "error.quadrature" /* pvkernel: p quadrature, sampled q */
 #define PV_KEY_TOL "tol"                     /* the relative accuracy asked of pvkernel */
 

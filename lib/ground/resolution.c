@@ -1,0 +1,43 @@
+#include "resolution.h"
+
+#include <math.h>
+
+double pv_rayleigh_speed(const pv_soil *s)
+{
+    double cs = pv_soil_cs(s), cp = pv_soil_cp_undrained(s);
+    double nu = (cp * cp - 2 * cs * cs) / (2 * (cp * cp - cs * cs));
+    return cs * (0.87 + 1.12 * nu) / (1 + nu);
+}
+
+void pv_resolution_for(double tol, const pv_soil *s, double V, double Omega, pv_resolution *r)
+{
+    tol = fmin(PV_TOL_MAX, fmax(PV_TOL_MIN, tol));
+    /* decades of accuracy beyond 10 %: 1.5 at tol = 3e-3 */
+    double dec = log10(0.1 / tol);
+    /* measured on the paper's cases (docs/ACCURACY.md): the mortar form's
+     * peak ground velocity is within 0.15 % at 8 modes, 0.05 % at 16; the
+     * level-1 quadrature within 1e-5 of level 4 */
+    r->modes = tol >= 3e-3 ? 8 : tol >= 1e-3 ? 16 : 32;
+    r->accuracy = tol >= 1e-4 ? 1 : tol >= 1e-7 ? 2 : 3;
+    /* velocities decay along the track within tens of metres of the train */
+    r->length = 150.0 + 60.0 * dec;
+    r->window = r->length / V + 0.25 * dec;
+    /* the axle loads' spectrum: |q| < 8 1/m carries all but 2e-4 of the
+     * Figure 5 peak; a harmonic load's response gathers where its Doppler
+     * lines w = Omega + q V meet the Rayleigh wave, |q| = |Omega| / |V -+ c_R| */
+    double cR = pv_rayleigh_speed(s);
+    double qD = 1.25 * fabs(Omega) / fmax(fabs(V - cR), 0.1 * cR);
+    r->qmax = fmax(6.0 + 2.0 * dec, qD);
+}
+
+size_t pv_smooth_even(size_t n)
+{
+    if (n < 2) n = 2;
+    for (size_t m = n + (n & 1);; m += 2) {
+        size_t k = m;
+        while (k % 2 == 0) k /= 2;
+        while (k % 3 == 0) k /= 3;
+        while (k % 5 == 0) k /= 5;
+        if (k == 1) return m;
+    }
+}
