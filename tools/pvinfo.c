@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "casemeta.h"
 #include "frame_stats.h"
 #include "qstream.h"
 #include "tool.h"
@@ -134,6 +135,33 @@ static void axes_brief(const pv_frame *f, char *buf, size_t len)
         snprintf(buf, len, "(no axes)");
 }
 
+/* A history's a-posteriori error estimates, one line: the worst receiver and
+ * the tol the stream was computed for (docs/ACCURACY.md). */
+static void print_errors(const pv_frame *f)
+{
+    if (!pv_meta_get(&f->meta, "error.estimate")) return;
+    double *e = NULL, tol = 0;
+    size_t n = 0;
+    pv_err err = {0};
+    pv_axis ax = {0};
+    int found = 0;
+    for (int i = 1; i <= pv_frame_naxes(f) && !found; i++) {
+        if (pv_frame_axis(f, i, &ax, &err)) break;
+        found = strcmp(ax.label, "receiver") == 0;
+        if (!found) pv_axis_free(&ax);
+    }
+    if (pv_meta_get_list(&f->meta, "error.estimate", &e, &n, &err) || !found || ax.n != n || !ax.labels) {
+        printf("  PROBLEM: error.estimate does not list one number per receiver\n");
+    } else {
+        printf("  error estimate (relative, of the peaks):");
+        for (size_t r = 0; r < n; r++) printf(" %s %.2g%s", ax.labels[r], e[r], r + 1 < n ? "," : "");
+        if (pv_meta_get(&f->meta, "tol") && !pv_meta_get_double(&f->meta, "tol", &tol)) printf(" (tol %g)", tol);
+        printf("\n");
+    }
+    if (found) pv_axis_free(&ax);
+    free(e);
+}
+
 static void print_axis(const pv_frame *f, int i)
 {
     pv_axis ax;
@@ -219,6 +247,7 @@ static void describe(const pv_frame *f, uint64_t index, uint64_t offset, const p
                    stamped && strcmp(stamped, mine) ? stamped : "",
                    stamped && strcmp(stamped, mine) ? ": metadata edited since)" : "");
         }
+        print_errors(f);
         if (pv_get_bool(a, "meta")) {
             for (size_t i = 0; i < f->meta.n; i++) {
                 const pv_kv *kv = &f->meta.kv[i];

@@ -63,6 +63,7 @@ typedef struct {
     size_t N, nc, nr, nh;
     double dt, t0;
     double *y, *z; /* receivers */
+    double *err;   /* pvifft's error.estimate per receiver; NULL if the frame has none */
 } hist;
 
 static const char *unit_of(const char *comp)
@@ -103,6 +104,15 @@ static void load_hist(hist *h)
     if (ny != h->nr || nz != h->nr)
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: receivers.y/z list %zu/%zu receivers, the axis %zu",
                      h->where, ny, nz, h->nr);
+    h->err = NULL;
+    size_t ne = 0;
+    if (pv_meta_get(&h->f.meta, "error.estimate")) {
+        if (pv_meta_get_list(&h->f.meta, "error.estimate", &h->err, &ne, &err))
+            pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: %s", h->where, err.msg);
+        if (ne != h->nr)
+            pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: error.estimate lists %zu values, the receiver axis %zu",
+                         h->where, ne, h->nr);
+    }
 }
 
 static const double *series(const hist *h, size_t c, size_t r, size_t k)
@@ -225,8 +235,8 @@ static void frame_new(pv_frame *f, size_t count)
 static void table_quantities(const hist *h, const size_t *ci, size_t nci, int peak_only, const opts *o,
                              pv_rfft *w, double *buf, pv_frame *out)
 {
-    static const char *const qs[] = {"peak", "t_peak", "rms_max", "KB_Fmax", "VdB"};
-    size_t nq = peak_only ? 2 : 5;
+    static const char *const qs[] = {"peak", "t_peak", "rms_max", "KB_Fmax", "VdB", "err"};
+    size_t nq = peak_only ? 2 : 6;
     frame_new(out, nq * nci * h->nr * h->nh);
     double *v = out->data;
     for (size_t k = 0; k < h->nh; k++)
@@ -244,6 +254,7 @@ static void table_quantities(const hist *h, const size_t *ci, size_t nci, int pe
                 d[2] = buf[pv_argmax_abs(buf, h->N)];
                 d[3] = is_velocity(comp) ? pv_kbf(w, x, h->N, h->dt, o->kbfft, buf) : NAN;
                 d[4] = is_velocity(comp) ? pv_vdb(x, h->N, h->dt) : NAN;
+                d[5] = h->err ? h->err[r] : NAN; /* the receiver's a-posteriori estimate, relative */
                 for (int e = 0; e < (is_velocity(comp) ? 5 : 3); e++)
                     if (!isfinite(d[e]))
                         pv_tool_fail(&tool, PV_ERR_RUNTIME, "%s: %s of %s at %s is not finite",
@@ -252,12 +263,14 @@ static void table_quantities(const hist *h, const size_t *ci, size_t nci, int pe
     int nonvel = 0;
     for (size_t i = 0; i < nci; i++)
         nonvel |= !is_velocity(h->ca.ax[1].labels[ci[i]]);
-    if (nonvel && !peak_only) /* the only NaNs a stat frame may hold, and what they mean */
-        pv_meta_set(&out->meta, PV_META_NONFINITE, "NaN: KB_Fmax and VdB of a component that is not a velocity");
+    if ((nonvel || !h->err) && !peak_only) /* the only NaNs a stat frame may hold, and what they mean */
+        pv_meta_set(&out->meta, PV_META_NONFINITE, "NaN: KB_Fmax and VdB of a component that is not a velocity; "
+                                                   "err of a history without error.estimate");
     pv_frame_set_axis_labels(out, 1, "quantity", nq, qs);
     set_series_axes(out, 2, h, ci, nci);
     pv_meta_set(&out->meta, "stat.units",
-                "peak, rms_max: the component's unit; t_peak: s; KB_Fmax: 1 (per 1 mm/s); VdB: dB re 2.54e-8 m/s");
+                "peak, rms_max: the component's unit; t_peak: s; KB_Fmax: 1 (per 1 mm/s); VdB: dB re 2.54e-8 m/s; "
+                "err: the receiver's estimated relative error of the peak (pvifft error.estimate)");
 }
 
 /* rms / kbf series: axes t x component x receiver x hydraulic */
@@ -647,6 +660,7 @@ static void read_input(run *R, const char *path)
         pv_frame_free(&h.f);
         pv_chain_axes_free(&h.ca);
         free(h.y);
+        free(h.err);
         free(h.z);
         h.y = h.z = NULL;
     }
