@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <stdint.h>
+#include <malloc.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -105,6 +106,12 @@ pv_args *pv_tool_start(const pv_tool *t, int argc, char **argv)
     cmdline.argc = argc;
     cmdline.argv = argv;
     signal(SIGPIPE, SIG_DFL);
+#ifdef M_MMAP_THRESHOLD
+    /* frames of 0.1-10 MB come and go once per q: keep them on the heap
+     * instead of an mmap and page faults per frame */
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 128 << 20);
+#endif
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
             pv_usage(t, stdout);

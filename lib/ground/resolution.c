@@ -15,12 +15,16 @@ void pv_resolution_for(double tol, const pv_soil *s, double V, double Omega, pv_
     /* decades of accuracy beyond 10 %: 1.5 at tol = 3e-3 */
     double dec = log10(0.1 / tol);
     /* measured on the paper's cases (docs/ACCURACY.md): the mortar form's
-     * peak ground velocity is within 0.15 % at 8 modes, 0.05 % at 16; the
-     * level-1 quadrature within 1e-5 of level 4 */
-    r->modes = tol >= 3e-3 ? 8 : tol >= 1e-3 ? 16 : 32;
+     * peak ground velocity is within 0.15 % at 8 modes, 0.05 % at 32 (16
+     * modes are within 0.05 % too, but differ from 8 by 0.17 %, so the
+     * half-modes estimate could not show it); level 1 of the quadrature is
+     * within 1e-5 of level 4 */
+    r->modes = tol >= 2e-3 ? 8 : tol >= 2e-4 ? 32 : 64;
     r->accuracy = tol >= 1e-4 ? 1 : tol >= 1e-7 ? 2 : 3;
-    /* velocities decay along the track within tens of metres of the train */
-    r->length = 150.0 + 60.0 * dec;
+    /* the wake behind a train near the Rayleigh speed decays slowly: the
+     * wrap-around estimate at 250 km/h falls like (decay length)^-0.8, 1.7e-3
+     * at 100 m; the decay length on each side gives it a third of tol */
+    r->length = 150.0 + 100.0 * pow(5.1e-3 / tol, 1.25);
     r->window = r->length / V + 0.25 * dec;
     /* the axle loads' spectrum: |q| < 8 1/m carries all but 2e-4 of the
      * Figure 5 peak; a harmonic load's response gathers where its Doppler

@@ -49,20 +49,15 @@ double pv_err_window(const double *x, size_t n)
 
 double pv_err_sampling(const double *x, size_t n)
 {
-    double all = peak_abs(x, n, 1);
-    if (!(all > 0) || n < 4) return 0;
-    /* both phases of every other sample: the worse one */
-    double half = fmin(peak_abs(x, n, 2), peak_abs(x + 1, n - 1, 2));
-    return (all - half) / all;
-}
-
-double pv_err_weighted(const double complex *X, size_t nq, const double *e, size_t stride)
-{
-    double num = 0, den = 0;
-    for (size_t n = 0; n < nq; n++) {
-        double w = cabs(X[n]);
-        num += w * e[n * stride];
-        den += w;
-    }
-    return den > 0 ? num / den : 0;
+    if (n < 3) return 0;
+    size_t j = 0;
+    for (size_t i = 1; i < n; i++)
+        if (fabs(x[i]) > fabs(x[j])) j = i;
+    double pk = fabs(x[j]), d = 0;
+    if (!(pk > 0)) return 0;
+    /* the steeper side: at a kink of slope s the peak lies within dt/2 of a
+     * sample, so it is missed by at most s dt / 2 */
+    if (j > 0) d = fmax(d, pk - fabs(x[j - 1]));
+    if (j + 1 < n) d = fmax(d, pk - fabs(x[j + 1]));
+    return d / (2 * pk);
 }

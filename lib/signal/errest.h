@@ -9,11 +9,12 @@
  *             geometrically from the two outermost sixteenths of the band
  *             (their ratio r; r >= 1/2: the outermost sixteenth itself), over
  *             the peak
- *   sampling: the peak from every sample against the peak from every other
- *             sample (a peak at a kink, the velocity under an axle, converges
- *             like dt, not dt^2)
- *   weighted: a per-q relative error e(q_n) (pvcouple's mode check) averaged
- *             with the weights |X(q_n)| of the series. */
+ *   sampling: half the drop from the largest sample to its lower neighbour
+ *             on the steeper side, over the peak: at a kink (the velocity under
+ *             an axle) the true peak lies within dt/2 of a sample, so this
+ *             bounds what sampling misses; a smooth peak is missed by less.
+ * The mode truncation is estimated by pvifft itself, from pvcouple's .half
+ * components (docs/ACCURACY.md). */
 #ifndef PV_ERREST_H
 #define PV_ERREST_H
 
@@ -24,7 +25,5 @@ double pv_err_window(const double *x, size_t n);
 /* X: the series' spectrum on nq uniform q samples, spacing dq; peak: its max |x(t)| */
 double pv_err_qmax(const double complex *X, size_t nq, double dq, double peak);
 double pv_err_sampling(const double *x, size_t n);
-/* e[n * stride]: the relative error at q_n */
-double pv_err_weighted(const double complex *X, size_t nq, const double *e, size_t stride);
 
 #endif

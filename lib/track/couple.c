@@ -14,6 +14,7 @@
  * extract; a failing step says which, and at which q. The matrix is held
  * column-major, LAPACK's own layout, so that LAPACKE copies nothing. */
 #include "couple.h"
+#include "cnum.h"
 
 #include <lapacke.h>
 #include <math.h>
@@ -247,10 +248,23 @@ static int equilibrate(pv_couple_plan *p, double q, pv_err *err)
 
 /* Step 3: LU with partial pivoting, the condition estimate of the
  * equilibrated system, the solution; then the mortar's unknowns unscaled. */
+/* The 1-norm max_j sum_i |a_ij| (zlange's, without its hypot per entry;
+ * the moduli of an equilibrated system cannot overflow their squares). */
+static double norm1(const double complex *A, size_t n)
+{
+    double m = 0;
+    for (size_t j = 0; j < n; j++) {
+        double s = 0;
+        for (size_t i = 0; i < n; i++) s += sqrt(pv_cabs2(A[j * n + i]));
+        m = s > m || isnan(s) ? s : m;
+    }
+    return m;
+}
+
 static int factor_solve(pv_couple_plan *p, double q, double *rcond, pv_err *err)
 {
     const lapack_int n = (lapack_int)p->n;
-    double anorm = LAPACKE_zlange_work(LAPACK_COL_MAJOR, '1', n, n, p->A, n, p->rwork);
+    double anorm = norm1(p->A, p->n);
     lapack_int info = LAPACKE_zgetrf_work(LAPACK_COL_MAJOR, n, n, p->A, n, p->ipiv);
     if (pv_couple_lapack_check((int)info, "zgetrf", "factor", q, err)) return -1;
     info = LAPACKE_zgecon_work(LAPACK_COL_MAJOR, '1', n, p->A, n, anorm, rcond, p->work, p->rwork);
