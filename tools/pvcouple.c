@@ -2,6 +2,7 @@
  * each hydraulic case of a pvkernel stream; writes the transfer functions per
  * unit axle load at the receivers, the rail and the embankment top. */
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -41,6 +42,7 @@ static const pv_param params[] = {
     {"h_s", PV_P_DOUBLE, "0.233", PV_U_LENGTH, 1e-6, 10, NULL, "sleeper height"},
     {"check", PV_P_BOOL, "y", PV_U_NONE, 1, 0, NULL,
      "also solve with half the modes (components ux.half .. pf.half): pvifft's error.modes"},
+    {"threads", PV_P_INT, "2", PV_U_NONE, 1, 64, NULL, "worker threads over q (each with its own plans)"},
     {"rcond_warn", PV_P_DOUBLE, "1e-13", PV_U_NONE, 0, 1, NULL, "warn when the system's condition estimate falls below"},
 };
 
@@ -139,19 +141,60 @@ typedef struct {
     pv_receiver *rc0;
     int Mk;
     size_t nr, nh;
-    pv_couple_plan *plan;
-    pv_couple_plan *check; /* half the modes, for error.modes (NULL: no check) */
-    int Mc;                /* the check's modes */
-    double complex *ut, *ub, *Tg, *T, *outc;
+    int Mc;    /* the check's modes (half); 0: no check */
+    int nth;   /* workers */
+    struct worker *wk;
     pv_writer *wr;
     double rwarn;
     int warned;
 } stream;
 
+/* One worker's plans (the solve, and with half the modes the check) and
+ * buffers, and the q it solves: its two ground frames in, its coupled frame's
+ * payload and diagnostics out. */
+typedef struct worker {
+    stream *S;
+    pv_couple_plan *plan, *check;
+    double complex *ut, *ub, *Tg, *T, *outc;
+    pv_frame fc, fr;
+    pv_qframe qf;
+    pv_frame fo;
+    double fz[PV_HYD_COUNT], rcq[PV_HYD_COUNT];
+} worker;
+
+static void worker_init(worker *w, stream *S, int check)
+{
+    pv_err err = {0};
+    memset(w, 0, sizeof *w);
+    w->S = S;
+    if (!(w->plan = pv_couple_plan_new(&S->E, S->Mk, &err))) pv_tool_die(&tool, &err);
+    if (check) {
+        pv_embankment Ec = S->E;
+        Ec.M = S->Mc;
+        if (!(w->check = pv_couple_plan_new(&Ec, S->Mk, &err))) pv_tool_die(&tool, &err);
+    }
+    size_t n3 = 3 * (size_t)S->E.M, Nk = 3 * (size_t)S->Mk;
+    w->outc = pv_tool_alloc(&tool, 4 * (S->nr + 2), sizeof *w->outc);
+    w->ut = pv_tool_alloc(&tool, n3, sizeof *w->ut);
+    w->ub = pv_tool_alloc(&tool, n3, sizeof *w->ub);
+    w->Tg = pv_tool_alloc(&tool, Nk, sizeof *w->Tg);
+    w->T = pv_tool_alloc(&tool, Nk, sizeof *w->T);
+}
+
+static void worker_free(worker *w)
+{
+    pv_couple_plan_free(w->plan);
+    pv_couple_plan_free(w->check);
+    free(w->outc);
+    free(w->ut);
+    free(w->ub);
+    free(w->Tg);
+    free(w->T);
+}
+
 /* The first frame fixes the case: the footprint, the modes and the plan. */
 static void start_stream(stream *S, const pv_args *a, const pv_ground_case *gc, pv_receiver *rcs)
 {
-    pv_err err = {0};
     S->gc0 = *gc;
     S->rc0 = rcs;
     S->Mk = gc->proj.M;
@@ -165,20 +208,11 @@ static void start_stream(stream *S, const pv_args *a, const pv_ground_case *gc, 
     S->E.M = pv_is_set(a, "modes") ? (int)pv_get_int(a, "modes") : S->Mk;
     if (S->E.M > S->Mk)
         pv_tool_fail(&tool, PV_ERR_USAGE, "modes=%d exceeds the kernel stream's %d modes", S->E.M, S->Mk);
-    if (!(S->plan = pv_couple_plan_new(&S->E, S->Mk, &err))) pv_tool_die(&tool, &err);
     /* the mode check: the same solve on the first M/2 modes (M >= 4) */
-    S->Mc = S->E.M / 2;
-    if (pv_get_bool(a, "check") && S->Mc >= 2) {
-        pv_embankment Ec = S->E;
-        Ec.M = S->Mc;
-        if (!(S->check = pv_couple_plan_new(&Ec, S->Mk, &err))) pv_tool_die(&tool, &err);
-    }
-    S->outc = pv_tool_alloc(&tool, 4 * (S->nr + 2) * S->nh, sizeof *S->outc);
-    size_t n3 = 3 * (size_t)S->E.M, Nk = 3 * (size_t)S->Mk;
-    S->ut = pv_tool_alloc(&tool, n3, sizeof *S->ut);
-    S->ub = pv_tool_alloc(&tool, n3, sizeof *S->ub);
-    S->Tg = pv_tool_alloc(&tool, Nk, sizeof *S->Tg);
-    S->T = pv_tool_alloc(&tool, Nk, sizeof *S->T);
+    S->Mc = pv_get_bool(a, "check") && S->E.M / 2 >= 2 ? S->E.M / 2 : 0;
+    S->nth = (int)pv_get_int(a, "threads");
+    S->wk = pv_tool_alloc(&tool, (size_t)S->nth, sizeof *S->wk);
+    for (int t = 0; t < S->nth; t++) worker_init(&S->wk[t], S, S->Mc > 0);
     pv_tool_refuse_terminal_output(&tool);
     S->wr = pv_writer_new(stdout, "<stdout>", 0);
     if (!S->wr) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
@@ -203,23 +237,24 @@ static void check_frames(const stream *S, const pv_ground_case *gc, const pv_fra
 
 /* One hydraulic case h of one q with a plan of M modes: the receivers, the
  * rail and the top into out (this case's block of 4 (nr + 2) values). */
-static void solve_case(stream *S, pv_couple_plan *plan, int M, double q, double w, const pv_frame *fc,
+static void solve_case(worker *W, pv_couple_plan *plan, int M, double q, double w, const pv_frame *fc,
                        const pv_frame *fr, size_t h, double complex *out, pv_couple_out *co)
 {
+    const stream *S = W->S;
     pv_err err = {0};
     size_t Nk = 3 * (size_t)S->Mk, nr = S->nr;
     const double complex *C = fc->data, *R = fr->data;
-    *co = (pv_couple_out){.u_top = S->ut, .u_bot = S->ub, .Tg = S->Tg};
+    *co = (pv_couple_out){.u_top = W->ut, .u_bot = W->ub, .Tg = W->Tg};
     if (pv_couple_solve_plan(plan, q, w, C + h * Nk * Nk, co, &err)) pv_tool_die(&tool, &err);
     /* co.Tg uses the M-mode layout; spread into the kernel's Mk layout */
-    memset(S->T, 0, Nk * sizeof *S->T);
+    memset(W->T, 0, Nk * sizeof *W->T);
     for (int c = 0; c < 3; c++)
-        for (int m = 0; m < M; m++) S->T[(size_t)c * S->Mk + m] = S->Tg[(size_t)c * M + m];
+        for (int m = 0; m < M; m++) W->T[(size_t)c * S->Mk + m] = W->Tg[(size_t)c * M + m];
     for (size_t r = 0; r < nr; r++)
         for (int i = 0; i < 4; i++) {
             double complex v = 0;
             const double complex *Rr = R + ((h * nr + r) * 4 + i) * Nk;
-            for (size_t j = 0; j < Nk; j++) v += Rr[j] * S->T[j];
+            for (size_t j = 0; j < Nk; j++) v += Rr[j] * W->T[j];
             out[r * 4 + i] = v;
         }
     /* rail: its vertical displacement (the mean of w_top, or of the plate for
@@ -231,31 +266,31 @@ static void solve_case(stream *S, pv_couple_plan *plan, int M, double q, double 
 
 /* Components per receiver: ux uy uz pf, and with the mode check the same
  * from the solve with half the modes (ux.half ... pf.half). */
-static size_t ncomp(const stream *S) { return S->check ? 8 : 4; }
+static size_t ncomp(const stream *S) { return S->Mc ? 8 : 4; }
 
-/* Solves every hydraulic case of one q: the receivers, the rail and the top
- * into out; the force reaching the ground and the condition into fz, rcq. */
-static void solve_q(stream *S, double q, double w, const pv_frame *fc, const pv_frame *fr,
-                    double complex *out, double *fz, double *rcq)
+/* Solves every hydraulic case of the worker's q: the receivers, the rail and
+ * the top into its frame's payload; the force reaching the ground and the
+ * condition into fz, rcq. */
+static void *solve_q(void *arg)
 {
+    worker *W = arg;
+    const stream *S = W->S;
+    double q = W->qf.q, w = W->qf.omega;
+    double complex *out = W->fo.data;
     size_t nrec = S->nr + 2, nc = ncomp(S);
     for (size_t h = 0; h < S->nh; h++) {
         pv_couple_out co;
-        solve_case(S, S->plan, S->E.M, q, w, fc, fr, h, S->outc, &co);
-        if (co.rcond < S->rwarn && !S->warned) {
-            fprintf(stderr, "pvcouple: warning: coupling system poorly conditioned at q=%g "
-                            "(rcond %.2g); results there may be inaccurate\n", q, co.rcond);
-            S->warned = 1;
-        }
-        fz[h] = creal(co.Fz_ground);
-        rcq[h] = co.rcond;
+        solve_case(W, W->plan, S->E.M, q, w, &W->fc, &W->fr, h, W->outc, &co);
+        W->fz[h] = creal(co.Fz_ground);
+        W->rcq[h] = co.rcond;
         for (size_t r = 0; r < nrec; r++)
-            for (int i = 0; i < 4; i++) out[(h * nrec + r) * nc + (size_t)i] = S->outc[r * 4 + i];
-        if (!S->check) continue;
-        solve_case(S, S->check, S->Mc, q, w, fc, fr, h, S->outc, &co);
+            for (int i = 0; i < 4; i++) out[(h * nrec + r) * nc + (size_t)i] = W->outc[r * 4 + i];
+        if (!W->check) continue;
+        solve_case(W, W->check, S->Mc, q, w, &W->fc, &W->fr, h, W->outc, &co);
         for (size_t r = 0; r < nrec; r++)
-            for (int i = 0; i < 4; i++) out[(h * nrec + r) * nc + 4 + (size_t)i] = S->outc[r * 4 + i];
+            for (int i = 0; i < 4; i++) out[(h * nrec + r) * nc + 4 + (size_t)i] = W->outc[r * 4 + i];
     }
+    return NULL;
 }
 
 /* The receivers of the kernel stream, then the rail head (its strip centre)
@@ -309,7 +344,7 @@ static void put_meta(const stream *S, const pv_frame *fc, const double *fz, cons
      * newton of axle load, and the condition estimate of the solve */
     pv_meta_put_list(&fo->meta, "couple.fz_ground", fz, S->nh);
     pv_meta_put_list(&fo->meta, "couple.rcond", rcq, S->nh);
-    if (S->check) /* the .half components: pvifft's error.modes (docs/ACCURACY.md) */
+    if (S->Mc) /* the .half components: pvifft's error.modes (docs/ACCURACY.md) */
         pv_meta_set(&fo->meta, PV_KEY_HALF_MODES, "%d", S->Mc);
     pv_meta_set(&fo->meta, "track", "%s", (const char *[]){"full", "none", "strip"}[E->track.kind]);
     pv_meta_set(&fo->meta, "track.sleeper", "%s", (const char *[]){"weak", "literal", "mortar"}[E->track.sleeper]);
@@ -325,9 +360,9 @@ static void put_meta(const stream *S, const pv_frame *fc, const double *fz, cons
     pv_case_stamp(&fo->meta);
 }
 
-/* One q: its compliance and receivers frames in, its coupled frame out. */
-static void couple_q(stream *S, const pv_args *a, pv_frame *fc, pv_frame *fr, pv_qtrack *track,
-                     const char *what)
+/* One q's frames, checked, given to a worker (whose frames they become). */
+static void take_q(stream *S, const pv_args *a, pv_frame *fc, pv_frame *fr, pv_qtrack *track, const char *what,
+                   int t)
 {
     pv_err err = {0};
     pv_qframe qf;
@@ -337,17 +372,44 @@ static void couple_q(stream *S, const pv_args *a, pv_frame *fc, pv_frame *fr, pv
     pv_ground_case gc;
     pv_receiver *rcs;
     if (pv_meta_get_case(&fc->meta, &gc, &rcs, &err)) pv_tool_die(&tool, &err);
-    if (!S->plan) start_stream(S, a, &gc, rcs);
+    if (!S->wk) start_stream(S, a, &gc, rcs);
     else free(rcs);
     check_frames(S, &gc, fc, fr, what);
-    pv_frame fo;
-    if (pv_frame_init(&fo, PV_KIND_COUPLED, PV_C128, ncomp(S) * (S->nr + 2) * S->nh, &err))
+    worker *W = &S->wk[t];
+    W->fc = *fc;
+    W->fr = *fr;
+    W->qf = qf;
+    if (pv_frame_init(&W->fo, PV_KIND_COUPLED, PV_C128, ncomp(S) * (S->nr + 2) * S->nh, &err))
         pv_tool_die(&tool, &err);
-    double fz[PV_HYD_COUNT], rcq[PV_HYD_COUNT];
-    solve_q(S, qf.q, qf.omega, fc, fr, fo.data, fz, rcq);
-    put_meta(S, fc, fz, rcq, &fo);
-    if (pv_write(S->wr, &fo, &err)) pv_tool_die(&tool, &err);
-    pv_frame_free(&fo);
+}
+
+/* Solves the n q the workers hold, on threads, and writes them in order. */
+static void solve_block(stream *S, int n)
+{
+    pv_err err = {0};
+    pthread_t th[64];
+    int started = 0, ec = 0;
+    for (int t = 1; t < n && !ec; t++)
+        if ((ec = pthread_create(&th[t], NULL, solve_q, &S->wk[t])) == 0) started = t;
+    if (!ec) solve_q(&S->wk[0]);
+    for (int t = 1; t <= started; t++) pthread_join(th[t], NULL);
+    if (ec)
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "cannot start worker thread %d of threads=%d: %s (lower threads=)",
+                     started + 1, S->nth, strerror(ec));
+    for (int t = 0; t < n; t++) {
+        worker *W = &S->wk[t];
+        for (size_t h = 0; h < S->nh; h++)
+            if (W->rcq[h] < S->rwarn && !S->warned) {
+                fprintf(stderr, "pvcouple: warning: coupling system poorly conditioned at q=%g "
+                                "(rcond %.2g); results there may be inaccurate\n", W->qf.q, W->rcq[h]);
+                S->warned = 1;
+            }
+        put_meta(S, &W->fc, W->fz, W->rcq, &W->fo);
+        if (pv_write(S->wr, &W->fo, &err)) pv_tool_die(&tool, &err);
+        pv_frame_free(&W->fo);
+        pv_frame_free(&W->fc);
+        pv_frame_free(&W->fr);
+    }
 }
 
 int main(int argc, char **argv)
@@ -366,26 +428,24 @@ int main(int argc, char **argv)
     parse_embankment(a, &S.E);
     S.rwarn = pv_get_double(a, "rcond_warn");
     pv_frame fc, fr;
-    int got;
+    int got, held = 0;
     while ((got = read_pair(rd, &fc, &fr, &err)) == 1) {
         char what[300];
         snprintf(what, sizeof what, "%s frame %llu", inname, (unsigned long long)pv_reader_frames(rd) - 2);
-        couple_q(&S, a, &fc, &fr, &track, what);
-        pv_frame_free(&fc);
-        pv_frame_free(&fr);
+        take_q(&S, a, &fc, &fr, &track, what, held++);
+        if (held == S.nth) {
+            solve_block(&S, held);
+            held = 0;
+        }
     }
     if (got < 0) pv_tool_die(&tool, &err);
-    if (!S.plan) pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no ground frames in the stream", inname);
+    if (held) solve_block(&S, held);
+    if (!S.wk) pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no ground frames in the stream", inname);
     if (pv_qtrack_finish(&track, 0, &err)) pv_tool_die(&tool, &err);
     pv_qtrack_free(&track);
     if (pv_writer_close(S.wr, &err)) pv_tool_die(&tool, &err);
-    pv_couple_plan_free(S.plan);
-    pv_couple_plan_free(S.check);
-    free(S.outc);
-    free(S.ut);
-    free(S.ub);
-    free(S.Tg);
-    free(S.T);
+    for (int t = 0; t < S.nth; t++) worker_free(&S.wk[t]);
+    free(S.wk);
     free(S.rc0);
     pv_reader_free(rd);
     pv_args_free(a);

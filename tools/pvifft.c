@@ -575,7 +575,7 @@ static double worst_sampling(const collected *c, const outcomp *oc, size_t noc, 
 }
 
 /* pad=0 (auto): from 2, doubled (up to 64) while the peaks' sampling
- * estimate exceeds a quarter of the stream's tol (5e-3 without one). */
+ * estimate exceeds a tenth of the stream's tol (5e-3 without one). */
 static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
                     const pv_args *a, pv_frame *out)
 {
@@ -591,7 +591,7 @@ static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
     transformed tr;
     for (pad = autopad ? 2 : pad;; pad *= 2) {
         transform_all(c, oc, noc, hsel, pad, t0, out, &tr);
-        if (!autopad || pad >= 64 || worst_sampling(c, oc, noc, out->data, tr.N, tr.peak) <= tol / 4)
+        if (!autopad || pad >= 64 || worst_sampling(c, oc, noc, out->data, tr.N, tr.peak) <= tol / 10)
             break;
         pv_frame_free(out);
         pv_ifft_free(tr.p);

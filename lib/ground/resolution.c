@@ -15,23 +15,23 @@ void pv_resolution_for(double tol, const pv_soil *s, double V, double Omega, pv_
     /* decades of accuracy beyond 10 %: 1.5 at tol = 3e-3 */
     double dec = log10(0.1 / tol);
     /* measured on the paper's cases (docs/ACCURACY.md): the mortar form's
-     * peak ground velocity is within 0.15 % at 8 modes, 0.05 % at 32 (16
-     * modes are within 0.05 % too, but differ from 8 by 0.17 %, so the
-     * half-modes estimate could not show it); level 1 of the quadrature is
-     * within 1e-5 of level 4 */
-    r->modes = tol >= 2e-3 ? 8 : tol >= 2e-4 ? 32 : 64;
+     * peak ground velocity converges like 1/M, 2.7e-3 from the limit at 16
+     * modes; the modes may take up to 70 % of tol (a power of two, so that
+     * the half-modes estimate compares like with like) */
+    r->modes = 8;
+    while (r->modes < 1024 && 0.7 * tol * r->modes < 16 * 2.7e-3) r->modes *= 2;
     r->accuracy = tol >= 1e-4 ? 1 : tol >= 1e-7 ? 2 : 3;
     /* the wake behind a train near the Rayleigh speed decays slowly: the
-     * wrap-around estimate at 250 km/h falls like (decay length)^-0.8, 1.7e-3
-     * at 100 m; the decay length on each side gives it a third of tol */
-    r->length = 150.0 + 100.0 * pow(5.1e-3 / tol, 1.25);
+     * wrap-around estimate at 250 km/h is 1.7e-3 with 100 m of decay on each
+     * side, 1e-4 with 370 m; the window gets a quarter of tol */
+    r->length = 150.0 + 130.0 * pow(5.1e-3 / tol, 0.8);
     r->window = r->length / V + 0.25 * dec;
-    /* the axle loads' spectrum: |q| < 8 1/m carries all but 2e-4 of the
+    /* the axle loads' spectrum: |q| < 9.6 1/m carries all but 1e-4 of the
      * Figure 5 peak; a harmonic load's response gathers where its Doppler
      * lines w = Omega + q V meet the Rayleigh wave, |q| = |Omega| / |V -+ c_R| */
     double cR = pv_rayleigh_speed(s);
     double qD = 1.25 * fabs(Omega) / fmax(fabs(V - cR), 0.1 * cR);
-    r->qmax = fmax(6.0 + 2.0 * dec, qD);
+    r->qmax = fmax(6.0 + 3.0 * dec, qD);
 }
 
 size_t pv_smooth_even(size_t n)

@@ -14,7 +14,7 @@
 #define PV_TOL_MAX 0.1
 
 typedef struct {
-    int modes;      /* 8 (tol >= 2e-3), 32 (>= 2e-4), 64 */
+    int modes;      /* a power of two >= 0.062 / tol, at least 8: 16 at tol = 5e-3 */
     int accuracy;   /* 1 (tol >= 1e-4), 2 (>= 1e-7), 3 */
     double length;  /* metres of track in the window: a 150 m train and the decay on both sides */
     double window;  /* s: length / V plus a decay time for slow (consolidation) tails */

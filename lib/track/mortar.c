@@ -260,7 +260,7 @@ struct pv_mortar {
     double complex Kp[PV_PLATE_MAX * PV_PLATE_MAX];
 };
 
-/* Tail nodes: every mode up to M + 8, then spaced like m / 16 (F_m varies on
+/* Tail nodes: every mode up to M + 4, then spaced like m / 8 (F_m varies on
  * the scale of p_m itself, and of 1 / d and |q|, which the first modes
  * resolve), the last one Mt - 1. Each tail mode takes the cubic through its
  * four nearest nodes (fewer at the ends). */
@@ -270,7 +270,7 @@ static int tail_nodes(pv_mortar *mo, pv_err *err)
     int cap = Mt - M, nn = 0;
     mo->node = malloc((size_t)cap * sizeof *mo->node);
     if (!mo->node) return pv_fail(err, PV_ERR_RUNTIME, "out of memory for the mortar tail");
-    for (int m = M; m < Mt - 1; m += m < M + 8 ? 1 : (m / 16 > 1 ? m / 16 : 1)) mo->node[nn++] = m;
+    for (int m = M; m < Mt - 1; m += m < M + 4 ? 1 : (m / 8 > 1 ? m / 8 : 1)) mo->node[nn++] = m;
     mo->node[nn++] = Mt - 1;
     mo->nn = nn;
     mo->W = calloc((size_t)nn * nI * nI, sizeof *mo->W);

@@ -260,7 +260,7 @@ static void test_tail_nodes(const kernels *k)
             pv_mortar_free(mo);
         }
     printf("# mortar tail: %d nodes for %d modes, worst %.3g\n", nodes, modes, worst);
-    CHECK("mortar-tail-nodes-vs-every-mode", ok && worst < 1e-6, "worst %.3g of max |Ft|, |t0| (%d nodes for %d modes)",
+    CHECK("mortar-tail-nodes-vs-every-mode", ok && worst < 1e-4, "worst %.3g of max |Ft|, |t0| (%d nodes for %d modes)",
           worst, nodes, modes);
 }
 
