@@ -12,15 +12,13 @@
 #
 # The streams of each case live under $(OUT)/streams/<case>/, where the case
 # is SOIL_SPEED_F0_GRID (speed in km/h, f0 in Hz, GRID one of the grids
-# below): ground.pv (pvkernel), then for each embankment reading E and
-# sleeper form S: E.S.coupled.pv (pvcouple), E.S.loaded.pv (pvload),
-# E.S.history.pv and E.S.spectrum.pv (pvifft). Figures that need the same
+# below): for each embankment reading E and sleeper form S,
+# E.S.coupled.pv (pvkernel piped into pvcouple: the ground streams are not
+# kept, they would be 90 % of the disk), then E.S.history.pv and
+# E.S.spectrum.pv (pvload piped into pvifft). Figures that need the same
 # case share its streams. Every target is written to a temporary name and
 # renamed when complete; a pipeline fails when any of its commands does
-# (.DELETE_ON_ERROR, pipefail). The streams are kept (.PRECIOUS); the ground,
-# coupled and loaded streams are intermediate files, so they can be deleted
-# to free disk once the histories exist: make does not remake them unless
-# something after them has to be rebuilt.
+# (.DELETE_ON_ERROR, pipefail). The streams are kept (.PRECIOUS).
 BIN ?= bin
 OUT ?= out/paper
 S ?= $(OUT)/streams
@@ -54,7 +52,7 @@ PAD ?= 8
 SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -ec
 .DELETE_ON_ERROR:
-.PRECIOUS: $(S)/%/ground.pv $(S)/%.loaded.pv $(S)/%.history.pv $(S)/%.spectrum.pv \
+.PRECIOUS: $(S)/%.history.pv $(S)/%.spectrum.pv \
     $(foreach e,paper paper-stiff,$(foreach s,weak literal mortar $(SLEEPER),$(S)/%/$(e).$(s).coupled.pv))
 .SECONDEXPANSION:
 
@@ -98,32 +96,27 @@ comp_s1 := uz,vz
 soilargs = $(if $(filter paper-grains,$(1)),soil=paper rho_reading=grains,soil=$(1))
 window = $(shell awk 'BEGIN { printf "%.12g", $(lw_$(1)) / ($(2) / 3.6) }')
 
-$(S)/%/ground.pv:
-	@mkdir -p $(@D)
-	$(BIN)/pvkernel $(call soilargs,$(call cw,1,$*)) speed=$(call cw,2,$*)km/h f0=$(call cw,3,$*) \
-	    window=$(call window,$(call cw,4,$*),$(call cw,2,$*)) nq=$(nq_$(call cw,4,$*)) \
-	    $(rec_$(call cw,4,$*)) modes=$(MODES) threads=$(THREADS) > $@.tmp
-	mv $@.tmp $@
-
-# pvcouple for each embankment reading and sleeper form
+# pvkernel piped into pvcouple, for each embankment reading and sleeper form
+kernel = $(BIN)/pvkernel $(call soilargs,$(call cw,1,$(1))) speed=$(call cw,2,$(1))km/h f0=$(call cw,3,$(1)) \
+    window=$(call window,$(call cw,4,$(1)),$(call cw,2,$(1))) nq=$(nq_$(call cw,4,$(1))) \
+    $(rec_$(call cw,4,$(1))) modes=$(MODES) threads=$(THREADS)
 define couple_rule
-$(S)/%/$(1).$(2).coupled.pv: $(S)/%/ground.pv
-	$(BIN)/pvcouple embankment=$(1) sleeper=$(2) $$< > $$@.tmp
+$(S)/%/$(1).$(2).coupled.pv:
+	@mkdir -p $$(@D)
+	$$(call kernel,$$*) | $(BIN)/pvcouple embankment=$(1) sleeper=$(2) threads=$(THREADS) > $$@.tmp
 	mv $$@.tmp $$@
 endef
 $(foreach e,paper paper-stiff,$(foreach s,$(sort weak literal mortar $(SLEEPER)),\
     $(eval $(call couple_rule,$(e),$(s)))))
 
-$(S)/%.loaded.pv: $(S)/%.coupled.pv
-	$(BIN)/pvload train=$(TRAIN) $< > $@.tmp
+# pvload piped into pvifft
+$(S)/%.history.pv: $(S)/%.coupled.pv
+	$(BIN)/pvload train=$(TRAIN) $< | \
+	    $(BIN)/pvifft components=$(comp_$(call cw,4,$*)) kind=history align=train pad=$(PAD) > $@.tmp
 	mv $@.tmp $@
 
-$(S)/%.history.pv: $(S)/%.loaded.pv
-	$(BIN)/pvifft components=$(comp_$(call cw,4,$*)) kind=history align=train pad=$(PAD) $< > $@.tmp
-	mv $@.tmp $@
-
-$(S)/%.spectrum.pv: $(S)/%.loaded.pv
-	$(BIN)/pvifft components=$(comp_$(call cw,4,$*)) kind=spectrum $< > $@.tmp
+$(S)/%.spectrum.pv: $(S)/%.coupled.pv
+	$(BIN)/pvload train=$(TRAIN) $< | $(BIN)/pvifft components=$(comp_$(call cw,4,$*)) kind=spectrum > $@.tmp
 	mv $@.tmp $@
 
 # The case of a surface-velocity result: harmonic loads at 10 and 30 Hz share
