@@ -88,6 +88,8 @@ int pv_couple_lapack_check(int info, const char *routine, const char *step, doub
     return step_fail(err, step, q, "%s info %d", routine, info);
 }
 
+size_t pv_couple_plan_unknowns(const pv_couple_plan *p) { return p->n; }
+
 void pv_couple_plan_free(pv_couple_plan *p)
 {
     if (!p) return;

@@ -44,6 +44,8 @@ int pv_embankment_check(const pv_embankment *E, pv_err *err);
 typedef struct pv_couple_plan pv_couple_plan;
 pv_couple_plan *pv_couple_plan_new(const pv_embankment *E, int Mk, pv_err *err);
 void pv_couple_plan_free(pv_couple_plan *p);
+/* The size of the plan's linear system (for the benchmark's flop count). */
+size_t pv_couple_plan_unknowns(const pv_couple_plan *p);
 
 /* C is the kernel's compliance of this case, 3Mk x 3Mk. The outputs
  * (allocated by the caller, 3M each) are per unit axle load (1 N).

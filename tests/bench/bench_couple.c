@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include <cblas.h>
+#include <lapacke.h>
 
 #include "couple.h"
 #include "benchutil.h"
@@ -38,7 +39,24 @@ static int bench_form(const char *form, const pv_embankment *E, double q, double
     pv_couple_plan *plan = pv_couple_plan_new(E, E->M, &e);
     double mp = plan ? time_solves(E, plan, q, V, C, E->M, &o, &e) : -1;
     double mf = mp >= 0 ? time_solves(E, NULL, q, V, C, E->M, &o, &e) : -1;
+    size_t n = plan ? pv_couple_plan_unknowns(plan) : 0;
     pv_couple_plan_free(plan);
+    /* the LU alone on a system of the same size: its share and its rate */
+    double complex *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B);
+    lapack_int *ip = malloc((n + 1) * sizeof *ip);
+    double tl[NRUN];
+    srand(1);
+    for (size_t i = 0; i < n * n; i++) A[i] = (double)rand() / RAND_MAX + I * ((double)rand() / RAND_MAX) + (i % (n + 1) == 0 ? n : 0);
+    for (int r = 0; r < NRUN; r++) {
+        for (size_t i = 0; i < n * n; i++) B[i] = A[i];
+        double t0 = bench_now();
+        LAPACKE_zgetrf_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, B, (lapack_int)n, ip);
+        tl[r] = bench_now() - t0;
+    }
+    double tlu = bench_median(tl, NRUN), lu_flops = 8.0 / 3.0 * (double)n * n * n, peak = bench_peak_gflops();
+    free(A);
+    free(B);
+    free(ip);
     free(ut);
     free(ub);
     free(Tg);
@@ -49,6 +67,9 @@ static int bench_form(const char *form, const pv_embankment *E, double q, double
     printf("coupling M=%d %-6s: %.2f ms per q and case with a plan, %.2f ms fresh (plan/fresh = %.2f); "
            "the kernel for the same q and case %.1f ms: coupling/kernel = %.2f\n",
            E->M, form, 1e3 * mp, 1e3 * mf, mp / mf, 1e3 * mk, mp / mk);
+    printf("  its %zu x %zu LU: %.3f ms = %.0f%% of the solve, %.1f GFLOP/s = %.0f%% of %.0f GFLOP/s peak; "
+           "the rest (layer modes, mortar tail, assembly) %.2f ms\n", n, n, 1e3 * tlu, 100 * tlu / mp,
+           lu_flops / tlu * 1e-9, 100 * lu_flops / tlu * 1e-9 / peak, peak, 1e3 * (mp - tlu));
     return 0;
 }
 

@@ -6,34 +6,12 @@
  * flops per cycle with AVX-512 and two FMA pipes, x 16 with AVX2 + FMA). */
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 #include <time.h>
 
 #include <cblas.h>
 
 #include "benchutil.h"
 #include "ground.h"
-
-static double peak_gflops(void)
-{
-    FILE *f = fopen("/proc/cpuinfo", "r");
-    if (!f) return 0;
-    char line[4096];
-    double mhz = 0;
-    int avx512 = 0, avx2 = 0, fma = 0;
-    while (fgets(line, sizeof line, f)) {
-        if (!mhz && strncmp(line, "cpu MHz", 7) == 0) mhz = atof(strchr(line, ':') + 1);
-        if (strncmp(line, "flags", 5) == 0) {
-            avx512 = strstr(line, " avx512f") != NULL;
-            avx2 = strstr(line, " avx2") != NULL;
-            fma = strstr(line, " fma") != NULL;
-            break;
-        }
-    }
-    fclose(f);
-    int per_cycle = avx512 && fma ? 32 : avx2 && fma ? 16 : 4;
-    return mhz * 1e-3 * per_cycle;
-}
 
 int main(void)
 {
@@ -64,7 +42,7 @@ int main(void)
            cabs(acc));
 
     /* 2. projected compliance per q, default accuracy, both hydraulic cases */
-    double peak = peak_gflops();
+    double peak = bench_peak_gflops();
     int Ms[3] = {16, 32, 64};
     for (int im = 0; im < 3; im++) {
         pv_ground_case gc = {0};

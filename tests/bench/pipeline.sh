@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Pipeline figures for `make bench`: wall time and peak memory of each tool of
-# the demo (the paper's Figure 5 case), of a reduced Figure 4 speed sweep, and
-# a check that peak memory does not grow with the number of q frames.
+# Pipeline figures for `make bench`: wall time, peak memory and input rate of
+# each tool for the paper's Figure 5 case from the defaults, the pipeline's
+# wall time, a reduced Figure 4 speed sweep, and a check that peak memory
+# does not grow with the number of q frames.
 set -eu -o pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 bin=$top/bin
@@ -19,17 +20,29 @@ measure() {
     echo "$name $sec $kib" >> all.txt
 }
 
-echo "demo case (250 km/h, modes=32, both hydraulic cases, default q grid):"
-measure pvkernel sh -c "'$bin/pvkernel' speed=250km/h modes=32 y=0 hydraulic=permeable,impermeable > ground.pv"
-measure pvcouple sh -c "'$bin/pvcouple' ground.pv > coupled.pv"
+# bytes FILE: its size in MB
+mb() { echo "$(stat -c %s "$1") / 1048576" | bc -l; }
+echo "Figure 5 case from the defaults (250 km/h, tol = 5e-3, both hydraulic cases), tool by tool:"
+measure pvkernel sh -c "'$bin/pvkernel' speed=250km/h y=0 hydraulic=permeable,impermeable > ground.pv"
+measure pvcouple sh -c "'$bin/pvcouple' embankment=paper-stiff ground.pv > coupled.pv"
 measure pvload sh -c "'$bin/pvload' train=paper5 coupled.pv > loaded.pv"
 measure pvifft sh -c "'$bin/pvifft' components=vz kind=both loaded.pv > history.pv"
 measure pvstat sh -c "'$bin/pvcat' frames=0 history.pv | '$bin/pvstat' > stat.pv"
-
-awk '{ s += $2 } END { printf "  %-34s %7.2f s in all\n", "demo pipeline", s }' all.txt
-awk 'NR == 1 { k = $2 } { t[NR] = $2; n[NR] = $1 } END { printf "  time by tool: pvkernel %.0f%%", 100 * t[1] / (t[1]+t[2]+t[3]+t[4]+t[5]);
+awk '{ s += $2 } END { printf "  %-34s %7.2f s in all, one after the other\n", "tools", s }' all.txt
+awk '{ t[NR] = $2; n[NR] = $1 } END { printf "  time by tool: %s %.0f%%", n[1], 100 * t[1] / (t[1]+t[2]+t[3]+t[4]+t[5]);
     for (i = 2; i <= 5; i++) printf ", %s %.1f%%", n[i], 100 * t[i] / (t[1]+t[2]+t[3]+t[4]+t[5]); print "" }' all.txt
+# the streaming tools move bytes: their input rate against a memory copy's
+copy=$(dd if=/dev/zero of=/dev/null bs=1M count=4096 2>&1 | awk '/copied/ { print $(NF-1), $NF }')
+awk -v g="$(mb ground.pv)" -v c="$(mb coupled.pv)" -v l="$(mb loaded.pv)" -v copy="$copy" '
+    { t[$1] = $2 } END {
+    printf "  streams: ground %.1f MB, coupled %.1f MB, loaded %.1f MB; input rates: pvcouple %.0f MB/s, pvload %.0f MB/s, pvifft %.0f MB/s (a memory copy: %s)\n",
+        g, c, l, g / t["pvcouple"], c / t["pvload"], l / t["pvifft"], copy }' all.txt
 rm -f all.txt
+start=$(date +%s.%N)
+"$bin/pvkernel" speed=250km/h y=0 | "$bin/pvcouple" embankment=paper-stiff | "$bin/pvload" train=paper5 |
+    "$bin/pvifft" components=vz | "$bin/pvstat" > /dev/null
+end=$(date +%s.%N)
+echo "$start $end" | awk '{ printf "  %-34s %7.2f s wall (the tools overlap)\n", "as one pipeline", $2 - $1 }'
 
 echo "peak memory against the number of q frames (modes=16):"
 for n in 64 512; do
@@ -44,11 +57,11 @@ awk '{ k[$1" "$2] = $4 } END {
         printf "  %-10s max RSS ratio nq=512 / nq=64: %.2f %s\n", t[i], b / a, (b / a < 1.5 ? "(bounded by one frame)" : "(GROWS)") } }' all.txt
 rm -f all.txt
 
-echo "Figure 4 sweep, reduced (6 speeds, modes=16, nq=512):"
+echo "Figure 4 sweep, reduced (6 speeds, from the defaults):"
 start=$(date +%s.%N)
 for v in 100 150 200 250 300 350; do
-    "$bin/pvkernel" speed=${v}km/h modes=16 nq=512 y=0 hydraulic=permeable,impermeable |
-        "$bin/pvcouple" | "$bin/pvload" | "$bin/pvifft" components=vz warn=n > sweep_$v.pv
+    "$bin/pvkernel" speed=${v}km/h y=0 hydraulic=permeable,impermeable |
+        "$bin/pvcouple" embankment=paper-stiff | "$bin/pvload" train=paper5 | "$bin/pvifft" components=vz warn=n > sweep_$v.pv
 done
 end=$(date +%s.%N)
 echo "$start $end" | awk '{ printf "  %-34s %7.2f s (%.2f s per speed)\n", "sweep", $2 - $1, ($2 - $1) / 6 }'

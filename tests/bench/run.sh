@@ -12,3 +12,7 @@ if [ -x tests/bench/pipeline.sh ]; then
     echo "== pipeline"
     tests/bench/pipeline.sh
 fi
+if [ -x tests/bench/accuracy.sh ]; then
+    echo "== accuracy"
+    tests/bench/accuracy.sh
+fi
