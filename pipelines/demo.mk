@@ -11,7 +11,10 @@
 BIN ?= bin
 OUT ?= out/demo
 SPEED ?= 250km/h
-MODES ?= 32
+# the resolution follows from TOL (docs/ACCURACY.md: 16 modes at 5e-3);
+# MODES=32 overrides the modes
+TOL ?= 5e-3
+MODES ?=
 THREADS ?= 2
 EMB ?= paper-stiff
 SHELL := /bin/bash
@@ -24,13 +27,13 @@ CASES := permeable impermeable
 all: $(OUT)/fig5.png $(OUT)/peaks.txt
 	@echo "Figure 5 case: $(SPEED), constant axle loads, ground surface y = 0, z = 0,"
 	@echo "  embankment=$(EMB) ($(if $(filter paper-stiff,$(EMB)),mu_e = 54 MPa: the reading docs/PAPER.md uses,mu_e = 5.4 MPa as Table 3 prints it; docs/PAPER.md uses EMB=paper-stiff))"
-	@awk '/^vz y0:z0/ { printf "  peak vertical velocity, %-11s surface: %6.1f mm/s at t = %+.3f s\n", $$5, 1000 * $$7, $$8 }' $(OUT)/peaks.txt
+	@awk '/^vz y0:z0/ { printf "  peak vertical velocity, %-11s surface: %6.1f mm/s at t = %+.3f s (estimated error %.2g %%)\n", $$5, 1000 * $$7, $$8, 100 * $$12 }' $(OUT)/peaks.txt
 	@echo "  picture: $(OUT)/fig5.png   streams and tables: $(OUT)/"
 
 $(OUT)/ground.pv:
 	@mkdir -p $(OUT)
-	$(BIN)/pvkernel speed=$(SPEED) modes=$(MODES) y=0 hydraulic=permeable,impermeable \
-	    threads=$(THREADS) > $@.tmp
+	$(BIN)/pvkernel speed=$(SPEED) tol=$(TOL) $(if $(MODES),modes=$(MODES)) y=0 \
+	    hydraulic=permeable,impermeable threads=$(THREADS) > $@.tmp
 	mv $@.tmp $@
 
 $(OUT)/coupled.pv: $(OUT)/ground.pv
