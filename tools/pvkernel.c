@@ -273,7 +273,7 @@ static void parse_case(const pv_args *a, job *jb)
     gc->Omega = 2 * M_PI * pv_get_double(a, "f0");
     gc->proj.a = pv_get_double(a, "ae");
     jb->tol = pv_get_double(a, "tol");
-    pv_resolution_for(jb->tol, &gc->soil, gc->V, gc->Omega, &jb->res);
+    pv_resolution_for(jb->tol, &gc->soil, gc->V, gc->Omega, pv_get_double(a, "ae"), &jb->res);
     gc->proj.M = pv_is_set(a, "modes") ? (int)pv_get_int(a, "modes") : jb->res.modes;
     gc->proj.accuracy = pv_is_set(a, "accuracy") ? (int)pv_get_int(a, "accuracy") : jb->res.accuracy;
     if (pv_parse_hydraulic_list(pv_get_string(a, "hydraulic"), gc->hyd, &gc->nhyd, &err))

@@ -9,7 +9,7 @@ double pv_rayleigh_speed(const pv_soil *s)
     return cs * (0.87 + 1.12 * nu) / (1 + nu);
 }
 
-void pv_resolution_for(double tol, const pv_soil *s, double V, double Omega, pv_resolution *r)
+void pv_resolution_for(double tol, const pv_soil *s, double V, double Omega, double a, pv_resolution *r)
 {
     tol = fmin(PV_TOL_MAX, fmax(PV_TOL_MIN, tol));
     /* decades of accuracy beyond 10 %: 1.5 at tol = 3e-3 */
@@ -30,8 +30,13 @@ void pv_resolution_for(double tol, const pv_soil *s, double V, double Omega, pv_
      * Figure 5 peak; a harmonic load's response gathers where its Doppler
      * lines w = Omega + q V meet the Rayleigh wave, |q| = |Omega| / |V -+ c_R| */
     double cR = pv_rayleigh_speed(s);
-    double qD = 1.25 * fabs(Omega) / fmax(fabs(V - cR), 0.1 * cR);
-    r->qmax = fmax(6.0 + 3.0 * dec, qD);
+    double kD = fabs(Omega) / fmax(fabs(V - cR), 0.1 * cR);
+    r->qmax = fmax(6.0 + 3.0 * dec, 1.25 * kD);
+    /* a harmonic load's response gathers at the Rayleigh wave number |q| = kD
+     * of its Doppler band, and across the footprint too: the half-modes
+     * solve must resolve it as well, p_{M/2} >= kD */
+    if (Omega != 0)
+        while (r->modes < 1024 && (r->modes / 2) * M_PI / a < kD) r->modes *= 2;
 }
 
 size_t pv_smooth_even(size_t n)

@@ -14,7 +14,7 @@
 #define PV_TOL_MAX 0.1
 
 typedef struct {
-    int modes;      /* a power of two >= 0.062 / tol, at least 8: 16 at tol = 5e-3 */
+    int modes;      /* a power of two >= 0.062 / tol, at least 8 (16 at tol = 5e-3), and for a harmonic load p_{M/2} >= k_Doppler */
     int accuracy;   /* 1 (tol >= 1e-4), 2 (>= 1e-7), 3 */
     double length;  /* metres of track in the window: a 150 m train and the decay on both sides */
     double window;  /* s: length / V plus a decay time for slow (consolidation) tails */
@@ -24,8 +24,9 @@ typedef struct {
 /* Rayleigh speed of the soil, undrained (Viktorov's approximation), m/s. */
 double pv_rayleigh_speed(const pv_soil *s);
 
-/* For tol in [PV_TOL_MIN, PV_TOL_MAX], speed V > 0 and load circular frequency Omega. */
-void pv_resolution_for(double tol, const pv_soil *s, double V, double Omega, pv_resolution *r);
+/* For tol in [PV_TOL_MIN, PV_TOL_MAX], speed V > 0, load circular frequency
+ * Omega and footprint half-width a. */
+void pv_resolution_for(double tol, const pv_soil *s, double V, double Omega, double a, pv_resolution *r);
 
 /* The next even grid size >= n whose factors are 2, 3 and 5 only (fast FFTs). */
 size_t pv_smooth_even(size_t n);

@@ -34,7 +34,7 @@ timed() {
 }
 
 echo "Figure 5 case, 250 km/h: converged reference (|q| < 10 1/m, 960 m window, level 2, pad 16):"
-for m in 32 64; do
+for m in ${REF_MODES:-32 64}; do
     run speed=250km/h modes=$m accuracy=2 window=13.824 nq=3072
     read -r v _ < peak.txt
     eval "ref$m=$v"
@@ -48,8 +48,8 @@ printf '  %-7s %5s %5s %9s %10s %10s %10s\n' tol modes nq "time [s]" "peak" "err
 for tol in 1e-2 5e-3 3e-3 1e-3; do
     timed speed=250km/h tol=$tol
     read -r v est < peak.txt
-    info=$("$bin/pvinfo" hist.pv | awk '/meta: footprint.modes=/ { sub(/.*=/, ""); print; exit }')
-    nq=$("$bin/pvinfo" hist.pv | awk '/meta: q.count=/ { sub(/.*=/, ""); print; exit }')
+    info=$("$bin/pvinfo" hist.pv | awk '/meta: footprint.modes=/ && !n++ { sub(/.*=/, ""); print }')
+    nq=$("$bin/pvinfo" hist.pv | awk '/meta: q.count=/ && !n++ { sub(/.*=/, ""); print }')
     printf '  %-7s %5s %5s %9.2f %10.3f %+9.2f%% %9.2f%%\n' "$tol" "$info" "$nq" "$sec" "$v" \
         "$(echo "100 * ($v - $ref) / $ref" | bc -l)" "$(echo "100 * $est" | bc -l)"
 done

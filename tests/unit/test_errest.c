@@ -83,9 +83,9 @@ static void test_resolution_table(void)
     pv_soil_preset("paper", &s);
     pv_resolution a, b, c;
     double V = 250 / 3.6;
-    pv_resolution_for(1e-2, &s, V, 0, &a);
-    pv_resolution_for(5e-3, &s, V, 0, &b);
-    pv_resolution_for(1e-4, &s, V, 0, &c);
+    pv_resolution_for(1e-2, &s, V, 0, 4, &a);
+    pv_resolution_for(5e-3, &s, V, 0, 4, &b);
+    pv_resolution_for(1e-4, &s, V, 0, 4, &c);
     CHECK("tol-finer-is-finer", a.modes <= b.modes && b.modes <= c.modes && a.accuracy <= c.accuracy &&
               a.window < b.window && b.window < c.window && a.qmax < b.qmax && b.qmax < c.qmax,
           "modes %d %d %d, window %g %g %g, qmax %g %g %g", a.modes, b.modes, c.modes, a.window, b.window,
@@ -95,9 +95,11 @@ static void test_resolution_table(void)
     CHECK("rayleigh-speed-paper-soil", fabs(cR / cs - 0.955) < 0.005, "c_R / V_s = %.4f", cR / cs);
     /* a 30 Hz load at 70 km/h: the Doppler band reaches Omega / (c_R - V) */
     pv_resolution h;
-    pv_resolution_for(5e-3, &s, 70 / 3.6, 2 * M_PI * 30, &h);
+    pv_resolution_for(5e-3, &s, 70 / 3.6, 2 * M_PI * 30, 4, &h);
     double qD = 2 * M_PI * 30 / (cR - 70 / 3.6);
     CHECK("harmonic-q-extent-covers-doppler", h.qmax >= 1.2 * qD, "qmax %.3g, Doppler q %.3g", h.qmax, qD);
+    CHECK("harmonic-half-modes-resolve-doppler", (h.modes / 2) * M_PI / 4 >= qD && h.modes >= b.modes,
+          "%d modes for Doppler q %.3g", h.modes, qD);
     size_t bad = 0;
     for (size_t n = 1; n < 5000; n++) {
         size_t m = pv_smooth_even(n), k = m;
