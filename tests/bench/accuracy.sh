@@ -6,12 +6,7 @@
 # estimate; then the same default against tol = 1e-3 for other speeds of the
 # Figure 4 sweep and the 30 Hz loads of Figures 12-13. Times are medians of
 # three runs of the whole pipeline, wall clock, on this machine.
-set -eu -o pipefail
-top=$(cd "$(dirname "$0")/../.." && pwd)
-bin=$top/bin
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-cd "$T"
+. "$(dirname "$0")/lib.sh"
 
 # run KERNEL-ARGS: the permeable peak (mm/s) and the err column, into peak.txt
 run() {

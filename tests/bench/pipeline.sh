@@ -3,12 +3,7 @@
 # each tool for the paper's Figure 5 case from the defaults, the pipeline's
 # wall time, a reduced Figure 4 speed sweep, and a check that peak memory
 # does not grow with the number of q frames.
-set -eu -o pipefail
-top=$(cd "$(dirname "$0")/../.." && pwd)
-bin=$top/bin
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-cd "$T"
+. "$(dirname "$0")/lib.sh"
 
 # measure NAME CMD...: wall seconds and max RSS (MiB) of one command
 measure() {
