@@ -31,6 +31,8 @@ static const pv_param params[] = {
     {"b", PV_P_DOUBLE, "", PV_U_VISCOUS, 0, 1e20, NULL, "b = eta / k, N s/m^4 (preset)"},
     {"delta", PV_P_DOUBLE, "", PV_U_NONE, 0, 0.4999, NULL, "hysteretic damping ratio (preset)"},
     {"elastic", PV_P_BOOL, "", PV_U_NONE, 1, 0, NULL, "single-phase soil: ignore the fluid (preset)"},
+    {"chi", PV_P_DOUBLE, "", PV_U_NONE, 0, 1e30, NULL,
+     "hydraulic=leaky: the surface's conductance, m/(Pa s): outflow velocity per pore pressure"},
     {"speed", PV_P_DOUBLE, "250km/h", PV_U_SPEED, PV_SPEED_MIN, PV_SPEED_MAX, NULL, "train speed V"},
     {"f0", PV_P_DOUBLE, "0", PV_U_FREQ, -PV_LOAD_FREQ_MAX, PV_LOAD_FREQ_MAX, NULL,
      "load frequency (0: constant load); w = 2 pi f0 + q V"},
@@ -51,7 +53,7 @@ static const pv_param params[] = {
     {"accuracy", PV_P_INT, "", PV_U_NONE, 1, 4, NULL,
      "p quadrature level (1: ~1e-5, 2: ~1e-9 of max |C|; unset: from tol)"},
     {"hydraulic", PV_P_STRING, "permeable,impermeable", PV_U_NONE, 1, 0, NULL,
-     "cases: permeable, impermeable (w_z = 0), impermeable-dpdz (paper), all"},
+     "cases: permeable, impermeable (w_z = 0), impermeable-dpdz (paper), leaky (chi=), all (the paper's three)"},
     {"y", PV_P_LIST, "0", PV_U_LENGTH, -1e4, 1e4, NULL, "surface receiver offsets from the centre line"},
     {"z", PV_P_LIST, "", PV_U_LENGTH, 0, 1e4, NULL, "receiver depths under the centre line"},
     {"py", PV_P_LIST, "", PV_U_LENGTH, -1e4, 1e4, NULL, "receivers at any (y, z): their offsets (paired with pz)"},
@@ -260,6 +262,7 @@ static int soil_from_args(const pv_args *a, pv_soil *s, const char **name, pv_er
     if (pv_is_set(a, "biotM")) s->M = pv_get_double(a, "biotM");
     if (pv_is_set(a, "b")) s->b = pv_get_double(a, "b");
     if (pv_is_set(a, "delta")) s->delta = pv_get_double(a, "delta");
+    if (pv_is_set(a, "chi")) s->chi = pv_get_double(a, "chi");
     return pv_soil_check(s, err);
 }
 
@@ -278,6 +281,13 @@ static void parse_case(const pv_args *a, job *jb)
     gc->proj.accuracy = pv_is_set(a, "accuracy") ? (int)pv_get_int(a, "accuracy") : jb->res.accuracy;
     if (pv_parse_hydraulic_list(pv_get_string(a, "hydraulic"), gc->hyd, &gc->nhyd, &err))
         pv_tool_die(&tool, &err);
+    int leaky = 0;
+    for (int h = 0; h < gc->nhyd; h++) leaky |= gc->hyd[h] == PV_HYD_LEAKY;
+    if (leaky != pv_is_set(a, "chi"))
+        pv_tool_fail(&tool, PV_ERR_USAGE, leaky ? "hydraulic=leaky needs chi= (the surface's conductance, m/(Pa s))"
+                                                : "chi= is the leaky surface's conductance: add leaky to hydraulic=");
+    if (leaky && gc->soil.elastic)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "hydraulic=leaky needs a saturated soil (this one is elastic)");
     jb->raw = pv_get_bool(a, "raw");
     if (pv_is_set(a, "freq")) {
         jb->fixed_freq = 1;

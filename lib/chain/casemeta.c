@@ -22,6 +22,7 @@ int pv_meta_put_soil(pv_meta *m, const pv_soil *s, const char *name)
         rc |= pv_meta_set(m, "soil.alpha", "%.17g", s->alpha);
         rc |= pv_meta_set(m, "soil.M", "%.17g", s->M);
         rc |= pv_meta_set(m, "soil.b", "%.17g", s->b);
+        if (s->chi > 0) rc |= pv_meta_set(m, "soil.chi", "%.17g", s->chi);
     }
     return rc ? -1 : 0;
 }
@@ -48,6 +49,7 @@ int pv_meta_get_soil(const pv_meta *m, pv_soil *s, pv_err *err)
          need(m, "soil.alpha", &s->alpha, err) || need(m, "soil.M", &s->M, err) ||
          need(m, "soil.b", &s->b, err)))
         return -1;
+    if (pv_meta_get(m, "soil.chi") && need(m, "soil.chi", &s->chi, err)) return -1; /* absent: 0 */
     return pv_soil_check(s, err);
 }
 
@@ -108,12 +110,12 @@ int pv_parse_hydraulic_list(const char *text, pv_hydraulic hyd[PV_HYD_COUNT], in
     char buf[256];
     if (strlen(text) >= sizeof buf) return pv_fail(err, PV_ERR_USAGE, "hydraulic list too long");
     strcpy(buf, text);
-    if (strcmp(buf, "all") == 0) strcpy(buf, "permeable,impermeable,impermeable-dpdz");
+    if (strcmp(buf, "all") == 0) strcpy(buf, "permeable,impermeable,impermeable-dpdz"); /* the paper's */
     for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
         int h = pv_hydraulic_from_name(tok);
         if (h < 0)
             return pv_fail(err, PV_ERR_USAGE,
-                           "unknown hydraulic case '%s' (permeable, impermeable, impermeable-dpdz, all)", tok);
+                           "unknown hydraulic case '%s' (permeable, impermeable, impermeable-dpdz, leaky, all)", tok);
         for (int i = 0; i < *n; i++)
             if (hyd[i] == (pv_hydraulic)h)
                 return pv_fail(err, PV_ERR_USAGE, "hydraulic case '%s' given twice", tok);

@@ -20,7 +20,7 @@
 #include <math.h>
 #include <string.h>
 
-static const char *const hyd_names[PV_HYD_COUNT] = {"permeable", "impermeable", "impermeable-dpdz"};
+static const char *const hyd_names[PV_HYD_COUNT] = {"permeable", "impermeable", "impermeable-dpdz", "leaky"};
 
 const char *pv_hydraulic_name(pv_hydraulic h)
 {
@@ -50,6 +50,8 @@ int pv_hs_freq_init(pv_hs_freq *hf, const pv_soil *s, double omega, pv_err *err)
     memset(hf, 0, sizeof *hf);
     hf->omega = omega;
     hf->elastic = s->elastic;
+    hf->chi = s->chi;
+    hf->b = s->b;
     /* hysteretic damping mu (1 - 2 i delta sgn w): none at w = 0, where the static
      * response must be real (G(-q,-p,-w) = conj G at w = 0) */
     double sg = omega > 0 ? 1.0 : omega < 0 ? -1.0 : 0.0;
@@ -198,11 +200,13 @@ static void build_basis(const pv_hs_freq *hf, double k, psv_basis *b)
     b->bd2 = pv_cabs2(dg21) < 0.25 * fmax(pv_cabs2(g1), pv_cabs2(g2));
 }
 
-static double complex hyd_row(const column *c, pv_hydraulic hyd)
+static double complex hyd_row(const column *c, pv_hydraulic hyd, const pv_hs_freq *hf)
 {
     switch (hyd) {
     case PV_HYD_PERMEABLE: return c->pf;
     case PV_HYD_IMPERMEABLE: return c->wz;
+    /* the upward relative flux velocity i w w_z leaks through at chi p_f */
+    case PV_HYD_LEAKY: return I * hf->omega * c->wz - hf->chi * c->pf;
     default: return c->dpdz;
     }
 }
@@ -314,7 +318,7 @@ static int solve_boundary(const pv_hs_freq *hf, pv_hydraulic hyd, const psv_basi
     for (int j = 0; j < n; j++) {
         M[0][j] = col[j]->trz;
         M[1][j] = col[j]->tzz;
-        if (n == 3) M[2][j] = hyd_row(col[j], hyd);
+        if (n == 3) M[2][j] = hyd_row(col[j], hyd, hf);
     }
     memset(X, 0, 9 * sizeof X[0][0]);
     /* inputs: sigma_rz(0) = -t_r, sigma_zz(0) = -t_z, hydraulic row = h */
@@ -389,7 +393,11 @@ static void static_response(const pv_hs_freq *hf, pv_hydraulic hyd, double k, do
         A[2][j] = 0;
     }
     double complex P0 = 0;
-    if (!hf->elastic) P0 = hyd == PV_HYD_PERMEABLE ? 1.0 : hyd == PV_HYD_DPDZ ? -1.0 / k : 0.0;
+    /* leaky at w = 0: steady seepage, the upward Darcy flux (1/b) dp/dz =
+     * -k P0 / b at the surface minus chi P0 is h, so P0 = -1 / (chi + k / b) */
+    if (!hf->elastic)
+        P0 = hyd == PV_HYD_PERMEABLE ? 1.0 : hyd == PV_HYD_DPDZ ? -1.0 / k
+           : hyd == PV_HYD_LEAKY && hf->b > 0 ? -1.0 / (hf->chi + k / hf->b) : 0.0;
     double complex C = -hf->alpha * P0 / (2.0 * k * H);
     static_traction(mu, nu, k, -I * mu * hf->alpha * P0 / H, 0.0, &ur, &uz);
     lin_exp pr = {0.0, I * k * C}, pz = {C, -k * C}, pp = {P0, 0};

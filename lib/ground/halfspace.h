@@ -8,6 +8,10 @@
  *   permeable         p_f(0)       = h
  *   impermeable       w_z(0)       = h   (no relative fluid flux: the default)
  *   impermeable-dpdz  dp_f/dz(0)   = h   (the paper's simplification)
+ *   leaky             i w w_z(0) - chi p_f(0) = h: the upward relative flux velocity
+ *                     i w w_z (z down, exp(-i w t)) through a surface of conductance
+ *                     chi (m/(Pa s), soil.chi) is chi p_f; chi -> infinity is
+ *                     permeable, chi = 0 impermeable (docs/THEORY.md, "The leaky surface")
  * With h = 0 these are the paper's boundary cases; the h column is the
  * response to a prescribed surface pore pressure or flux (mixed boundaries). */
 #ifndef PV_HALFSPACE_H
@@ -20,9 +24,10 @@
 typedef enum {
     PV_HYD_PERMEABLE = 0,
     PV_HYD_IMPERMEABLE = 1,
-    PV_HYD_DPDZ = 2
+    PV_HYD_DPDZ = 2,
+    PV_HYD_LEAKY = 3
 } pv_hydraulic;
-#define PV_HYD_COUNT 3
+#define PV_HYD_COUNT 4
 
 const char *pv_hydraulic_name(pv_hydraulic h); /* "permeable", ... */
 int pv_hydraulic_from_name(const char *name);  /* -1 if unknown */
@@ -45,6 +50,8 @@ typedef struct {
     double complex Pi[2];       /* pore pressure per unit potential, fast and slow P */
     double complex dL12;        /* L1^2 - L2^2 computed without cancellation */
     double alpha, M, rho, rho_f;
+    double chi;                 /* surface conductance of the leaky case, m/(Pa s) */
+    double b;                   /* eta / k of the soil (the static leaky case's seepage) */
 } pv_hs_freq;
 
 int pv_hs_freq_init(pv_hs_freq *hf, const pv_soil *s, double omega, pv_err *err);

@@ -18,6 +18,8 @@ int pv_soil_check(const pv_soil *s, pv_err *err)
     if (!(s->rho > 0)) return pv_fail(err, PV_ERR_USAGE, "soil density rho=%g must be > 0", s->rho);
     if (!(s->delta >= 0 && s->delta < 0.5))
         return pv_fail(err, PV_ERR_USAGE, "soil damping delta=%g must be in [0, 0.5)", s->delta);
+    if (!(s->chi >= 0 && isfinite(s->chi)))
+        return pv_fail(err, PV_ERR_USAGE, "surface conductance chi=%g must be a finite number >= 0", s->chi);
     if (s->elastic) return 0;
     if (!(s->rho_f > 0)) return pv_fail(err, PV_ERR_USAGE, "fluid density rho_f=%g must be > 0", s->rho_f);
     if (!(s->m > 0)) return pv_fail(err, PV_ERR_USAGE, "density-like parameter m=%g must be > 0", s->m);

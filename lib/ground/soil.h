@@ -15,6 +15,8 @@ typedef struct {
     double M;      /* Biot modulus, Pa */
     double b;      /* eta / permeability, N s/m^4 */
     double delta;  /* hysteretic damping ratio: mu* = mu (1 - 2 i delta sgn w) */
+    double chi;    /* surface leakage conductance, m/(Pa s): the leaky surface's outflow per
+                      unit pore pressure (PV_HYD_LEAKY; 0 unless given) */
     int elastic;   /* 1: single-phase medium, fluid parameters ignored */
 } pv_soil;
 

@@ -98,6 +98,7 @@
 typedef struct {
     double lambda, mu, rho, rho_f, m, alpha, M, b, delta;
     int elastic;
+    double chi; /* hyd = 3 (leaky): i w w_z - chi p_f = h at the surface */
 } oracle_soil;
 
 enum { ORC_UX = 0, ORC_UY, ORC_UZ, ORC_PF, ORC_SXZ, ORC_SYZ, ORC_SZZ, ORC_WZ };
@@ -266,7 +267,7 @@ static inline double orc_min_singular(int rows, int cols, const double complex *
 /* Solve the boundary-value problem for (q, p, w) and a hydraulic case. */
 static inline int oracle_solve(const oracle_soil *s, int hyd, double q, double p, double w, oracle_sol *o)
 {
-    if (hyd < 0 || hyd > 2) return -1;
+    if (hyd < 0 || hyd > 3) return -1;
     if (oracle_freq_init(s, w, &o->f)) return -1;
     o->q = q;
     o->p = p;
@@ -357,8 +358,10 @@ static inline int oracle_solve(const oracle_soil *s, int hyd, double q, double p
         B[0 + c * nm] = vs[lsxz + c * n];
         B[1 + c * nm] = vs[lsyz + c * n];
         B[2 + c * nm] = vs[lszz + c * n];
-        if (!el) B[3 + c * nm] = hyd == 0 ? vs[lpf + c * n] : hyd == 1 ? vs[lwz + c * n]
-                                                            : lm * vs[lpf + c * n];
+        if (!el) /* leaky: in physical units, i w w_z - chi p_f */
+            B[3 + c * nm] = hyd == 0 ? vs[lpf + c * n] : hyd == 1 ? vs[lwz + c * n]
+                          : hyd == 3 ? I * w * vs[lwz + c * n] * sc[lwz] - s->chi * vs[lpf + c * n] * sc[lpf]
+                                     : lm * vs[lpf + c * n];
     }
     /* inputs: columns t_x, t_y, t_z (and h) */
     const int nin = el ? 3 : 4;
@@ -367,7 +370,7 @@ static inline int oracle_solve(const oracle_soil *s, int hyd, double q, double p
     R[0 + 0 * nm] = -1.0 / sc[lsxz];
     R[1 + 1 * nm] = -1.0 / sc[lsyz];
     R[2 + 2 * nm] = -1.0 / sc[lszz];
-    if (!el) R[3 + 3 * nm] = 1.0 / (hyd == 1 ? sc[lwz] : sc[lpf]);
+    if (!el) R[3 + 3 * nm] = hyd == 3 ? 1.0 : 1.0 / (hyd == 1 ? sc[lwz] : sc[lpf]);
     for (int r = 0; r < nm; r++) { /* row equilibration */
         double mx = 0;
         for (int c = 0; c < nm; c++) mx = fmax(mx, cabs(B[r + c * nm]));

@@ -18,11 +18,11 @@
 
 #define TWO_PI 6.283185307179586
 
-static const oracle_soil soil_notes = {20e6, 10e6, 1990, 1000, 2500, 1.0, 5.625e9, 9.81e7, 0.0, 0};
-static const oracle_soil soil_paper6 = {14e6, 6e6, 1816, 1000, 2500, 0.97, 5e9, 1e6, 0.05, 0};
-static const oracle_soil soil_paper9 = {14e6, 6e6, 1816, 1000, 2500, 0.97, 5e9, 1e9, 0.05, 0};
-static const oracle_soil soil_elastic = {14e6, 6e6, 1816, 0, 0, 0, 0, 0, 0.05, 1};
-static const oracle_soil soil_elastic0 = {14e6, 6e6, 1816, 0, 0, 0, 0, 0, 0.0, 1};
+static const oracle_soil soil_notes = {20e6, 10e6, 1990, 1000, 2500, 1.0, 5.625e9, 9.81e7, 0.0, 0, 0};
+static const oracle_soil soil_paper6 = {14e6, 6e6, 1816, 1000, 2500, 0.97, 5e9, 1e6, 0.05, 0, 0};
+static const oracle_soil soil_paper9 = {14e6, 6e6, 1816, 1000, 2500, 0.97, 5e9, 1e9, 0.05, 0, 0};
+static const oracle_soil soil_elastic = {14e6, 6e6, 1816, 0, 0, 0, 0, 0, 0.05, 1, 0};
+static const oracle_soil soil_elastic0 = {14e6, 6e6, 1816, 0, 0, 0, 0, 0, 0.0, 1, 0};
 
 static const struct {
     const char *name;

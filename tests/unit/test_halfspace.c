@@ -6,11 +6,13 @@
 #include "halfspace.h"
 #include "harness.h"
 
-/* The paper's Table 4 soil (whole-soil density reading), mu = 6 MPa, nu = 0.35. */
+/* The paper's Table 4 soil (whole-soil density reading), mu = 6 MPa, nu = 0.35;
+ * for the leaky case a surface as conductive as 3.3 m of the soil itself,
+ * chi = 0.3 / b, where both terms of i w w_z - chi p_f count. */
 static pv_soil paper_soil(double b)
 {
     pv_soil s = {.lambda = 14e6, .mu = 6e6, .rho = 1816, .rho_f = 1000, .m = 2500,
-                 .alpha = 0.97, .M = 5e9, .b = b, .delta = 0.05, .elastic = 0};
+                 .alpha = 0.97, .M = 5e9, .b = b, .delta = 0.05, .elastic = 0, .chi = 0.3 / b};
     return s;
 }
 
@@ -220,8 +222,12 @@ static void residuals(const pv_soil *s, const pv_hs_freq *hf, int hyd, double k,
             *bc = pvt_max(*bc, cabs(szz - want_zz) / pvt_max(scale, 1));
             if (!hf->elastic) {
                 double complex wz = pf1 / hf->beta - th * uz;
-                double complex hv = hyd == PV_HYD_PERMEABLE ? pf : hyd == PV_HYD_IMPERMEABLE ? wz : pf1;
-                double hs = hyd == PV_HYD_PERMEABLE ? cabs(pf) : hyd == PV_HYD_IMPERMEABLE ? cabs(pf1 / hf->beta) + cabs(th * uz) : cabs(pf1);
+                double w = hf->omega;
+                double complex hv = hyd == PV_HYD_PERMEABLE ? pf : hyd == PV_HYD_IMPERMEABLE ? wz
+                                  : hyd == PV_HYD_LEAKY ? I * w * wz - s->chi * pf : pf1;
+                double hs = hyd == PV_HYD_PERMEABLE ? cabs(pf) : hyd == PV_HYD_IMPERMEABLE ? cabs(pf1 / hf->beta) + cabs(th * uz)
+                          : hyd == PV_HYD_LEAKY ? fabs(w) * (cabs(pf1 / hf->beta) + cabs(th * uz)) + s->chi * cabs(pf)
+                                                : cabs(pf1);
                 double want = j == 2 ? 1 : 0;
                 *bc = pvt_max(*bc, cabs(hv - want) / pvt_max(hs, 1));
             }
@@ -312,14 +318,16 @@ static void naive_quad(const pv_hs_freq *hf, int hyd, double k, qc A[3][3])
         B[0][j] = qmul(qsc(-2, I1), qmul(mu, qmul(kk, g[j])));
         B[1][j] = qsub(qmul(mu, twok2ks), qmul(th, Pi[j]));
         qc wz = qmul(qsc(-1, g[j]), qsub(qdiv(Pi[j], bet), th)), dp = qsc(-1, qmul(g[j], Pi[j]));
-        B[2][j] = hyd == 0 ? Pi[j] : hyd == 1 ? wz : dp;
+        /* leaky: i w w_z - chi p_f */
+        qc lk = qsub(qmul(qmk(I * hf->omega), wz), qsc(hf->chi, Pi[j]));
+        B[2][j] = hyd == 0 ? Pi[j] : hyd == 1 ? wz : hyd == 3 ? lk : dp;
         R[0][j] = qmul(I1, kk);
         R[1][j] = qsc(-1, g[j]);
         R[2][j] = Pi[j];
     }
     B[0][2] = qmul(qsc(-1, I1), qmul(mu, twok2ks));
     B[1][2] = qsc(2, qmul(mu, qmul(kk, g[2])));
-    B[2][2] = hyd == 1 ? qmul(th, kk) : qmk(0);
+    B[2][2] = hyd == 1 ? qmul(th, kk) : hyd == 3 ? qmul(qmk(I * hf->omega), qmul(th, kk)) : qmk(0);
     R[0][2] = qmul(I1, g[2]);
     R[1][2] = qsc(-1, kk);
     R[2][2] = qmk(0);
@@ -372,6 +380,48 @@ static void test_stability(void)
     }
 }
 
+/* The leaky surface between the paper's limits: chi -> infinity is the
+ * permeable surface, chi = 0 the impermeable one (w_z = 0), for the traction
+ * columns at every depth, frequency and wave number (the law itself,
+ * i w w_z = chi p_f at the surface, is checked with the other boundary
+ * conditions in test_residuals, and against the ODE oracle). */
+static void test_leaky_limits(void)
+{
+    double worst_inf = 0, worst_zero = 0;
+    for (int ib = 0; ib < 2; ib++)
+        for (double f = 0.3; f < 300; f *= 4.7)
+            for (double k = 0.02; k < 60; k *= 3.3) {
+                pv_soil s = paper_soil(ib ? 1e9 : 1e6);
+                pv_err e;
+                pv_hs_freq hp, hi, hl;
+                pv_hs_freq_init(&hp, &s, 2 * M_PI * f, &e);
+                pv_hs_freq_init(&hi, &s, 2 * M_PI * f, &e);
+                double complex Ap[3][3], Ai[3][3], Al[3][3], sh;
+                for (double z = 0; z < 5; z += 2.1) {
+                    pv_hs_green_rotated(&hp, PV_HYD_PERMEABLE, k, z, Ap, &sh);
+                    pv_hs_green_rotated(&hi, PV_HYD_IMPERMEABLE, k, z, Ai, &sh);
+                    for (int lim = 0; lim < 2; lim++) {
+                        pv_soil sl = s;
+                        sl.chi = lim ? 1e14 : 0; /* far above w |w_z| / |p_f| */
+                        pv_hs_freq_init(&hl, &sl, 2 * M_PI * f, &e);
+                        pv_hs_green_rotated(&hl, PV_HYD_LEAKY, k, z, Al, &sh);
+                        const double complex (*R)[3] = lim ? (const double complex(*)[3])Ap : (const double complex(*)[3])Ai;
+                        for (int j = 0; j < 2; j++) {
+                            double su = pvt_max(cabs(R[0][j]), cabs(R[1][j]));
+                            for (int i = 0; i < 3; i++) {
+                                double sc = i < 2 ? su : pvt_max(cabs(R[2][j]), 1e-6);
+                                double d = cabs(Al[i][j] - R[i][j]) / sc;
+                                if (lim) worst_inf = pvt_max(worst_inf, d);
+                                else worst_zero = pvt_max(worst_zero, d);
+                            }
+                        }
+                    }
+                }
+            }
+    CHECK("leaky-chi-infinite-is-permeable", worst_inf < 1e-8, "worst %.3g", worst_inf);
+    CHECK("leaky-chi-zero-is-impermeable", worst_zero < 1e-10, "worst %.3g", worst_zero);
+}
+
 /* w = 0: the drained static closed form is the limit of the dynamic kernel,
  * satisfies the static field equations and the boundary conditions. */
 static void test_static_closed_form(void)
@@ -418,9 +468,14 @@ static void test_static_closed_form(void)
                         double complex srz = mu * (A1[0][j] + ik * A0[1][j]);
                         double complex szz = lam * th + 2 * mu * A1[1][j] - s.alpha * A0[2][j];
                         double complex want_rz = j == 0 ? -1 : 0, want_zz = j == 1 ? -1 : 0;
-                        wres = pvt_max(wres, cabs(srz - want_rz) + cabs(szz - want_zz));
+                        /* in Pa per unit input: the h column's own pressure sets its scale */
+                        wres = pvt_max(wres, (cabs(srz - want_rz) + cabs(szz - want_zz)) /
+                                                 (j == 2 ? pvt_max(1, cabs(A0[2][2])) : 1));
                         if (j == 2 && hyd == PV_HYD_PERMEABLE) wres = pvt_max(wres, cabs(A0[2][2] - 1));
                         if (j == 2 && hyd == PV_HYD_DPDZ) wres = pvt_max(wres, cabs(A1[2][2] - 1));
+                        /* leaky at w = 0: the upward seepage (1/b) dp/dz - chi p_f = h */
+                        if (j == 2 && hyd == PV_HYD_LEAKY)
+                            wres = pvt_max(wres, cabs(A1[2][2] / s.b - s.chi * A0[2][2] - 1));
                     }
                 }
             }
@@ -529,6 +584,7 @@ int main(void)
     test_residuals();
     test_stability();
     test_static_closed_form();
+    test_leaky_limits();
     test_energy_sign();
     test_fluidless_limit();
     test_impermeable_variants();

@@ -40,11 +40,11 @@ typedef struct {
 
 static const soil_case soils[] = {
     {"paper-b1e6", {.lambda = 14e6, .mu = 6e6, .rho = 1816, .rho_f = 1000, .m = 2500, .alpha = 0.97, .M = 5e9,
-                    .b = 1e6, .delta = 0.05, .elastic = 0}},
+                    .b = 1e6, .delta = 0.05, .elastic = 0, .chi = 3e-7}},
     {"paper-b1e9", {.lambda = 14e6, .mu = 6e6, .rho = 1816, .rho_f = 1000, .m = 2500, .alpha = 0.97, .M = 5e9,
-                    .b = 1e9, .delta = 0.05, .elastic = 0}},
+                    .b = 1e9, .delta = 0.05, .elastic = 0, .chi = 3e-10}},
     {"notes", {.lambda = 20e6, .mu = 10e6, .rho = 1990, .rho_f = 1000, .m = 2500, .alpha = 1.0, .M = 5.625e9,
-               .b = 9.81e7, .delta = 0.0, .elastic = 0}},
+               .b = 9.81e7, .delta = 0.0, .elastic = 0, .chi = 1e-8}},
     {"elastic", {.lambda = 14e6, .mu = 6e6, .rho = 1816, .rho_f = 1000, .m = 2500, .alpha = 0.97, .M = 5e9,
                  .b = 1e6, .delta = 0.05, .elastic = 1}},
     /* undamped: k < k_S propagates, Re gamma = 0, the radiation condition picks the sign */
@@ -65,13 +65,13 @@ static const double kq_abs[][2] = {{0.3, 0}, {0, -0.2}, {-0.15, 0.4}, {2.0, 1.0}
 static const double depths[] = {0, 0.5, 3, 10};
 #define NZ ((int)(sizeof depths / sizeof depths[0]))
 
-static const char *hname(int h) { return h == 0 ? "permeable" : h == 1 ? "impermeable" : "dpdz"; }
+static const char *hname(int h) { return h == 0 ? "permeable" : h == 1 ? "impermeable" : h == 2 ? "dpdz" : "leaky"; }
 static const char *comp[4] = {"ux", "uy", "uz", "pf"};
 static const char *input[4] = {"tx", "ty", "tz", "h"};
 
 static oracle_soil to_oracle(const pv_soil *s)
 {
-    oracle_soil o = {s->lambda, s->mu, s->rho, s->rho_f, s->m, s->alpha, s->M, s->b, s->delta, s->elastic};
+    oracle_soil o = {s->lambda, s->mu, s->rho, s->rho_f, s->m, s->alpha, s->M, s->b, s->delta, s->elastic, s->chi};
     return o;
 }
 

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The leaky surface through the whole chain: hydraulic=leaky chi= gives the
+# permeable histories for a very large chi and the impermeable ones for
+# chi = 0, something between them for a finite chi, soil.chi in every
+# stream; chi without leaky and leaky without chi are refused.
+suite=leaky
+. "$(dirname "$0")/lib.sh"
+
+small="speed=70km/h modes=4 nq=64 accuracy=1 y=0 z=2 tol=1e-2"
+chain() { pvkernel $small "$@" | pvcouple embankment=paper-stiff | pvload train=paper5 |
+    pvifft components=vz,pf pad=2 warn=n; }
+chain hydraulic=permeable,impermeable > both.pv
+chain hydraulic=leaky chi=1e6 > big.pv
+chain hydraulic=leaky chi=0 > zero.pv
+chain hydraulic=leaky chi=1e-7 > mid.pv
+check leaky-case-named sh -c 'pvinfo big.pv | grep -q "names=leaky"'
+check soil-chi-in-metadata sh -c 'pvinfo big.pv | grep -q "soil.chi=1000000"'
+
+# maxrel A SELA B SELB: the largest |a - b| over the largest |a| of two selections
+maxrel() {
+    paste -d'|' <(pvdump digits=17 header=n select="$2" "$1") <(pvdump digits=17 header=n select="$4" "$3") |
+        awk -F'|' '!NF || $1 ~ /^#/ { next } { split($1, a, " "); split($2, b, " "); n++
+            d = a[2] - b[2]; d = d < 0 ? -d : d; x = a[2] < 0 ? -a[2] : a[2]; if (d > dm) dm = d; if (x > am) am = x }
+            END { if (!n || !am) print "nan"; else printf "%.3g\n", dm / am }'
+}
+for c in vz pf; do
+    d=$(maxrel both.pv "component:$c,hydraulic:permeable" big.pv "component:$c,hydraulic:leaky")
+    awk -v d="$d" 'BEGIN { exit !(d < 1e-6) }' && pass "chi-large-is-permeable/$c" || fail "chi-large-is-permeable/$c" "$d"
+    d=$(maxrel both.pv "component:$c,hydraulic:impermeable" zero.pv "component:$c,hydraulic:leaky")
+    awk -v d="$d" 'BEGIN { exit !(d < 1e-9) }' && pass "chi-zero-is-impermeable/$c" || fail "chi-zero-is-impermeable/$c" "$d"
+done
+# a finite chi: the pore pressure at 2 m lies between the drained and the sealed surface's
+peak() { pvstat measure=summary format=text "$1" | awk -v c="$2" -v h="$3" '$1 == c && $2 == "y0:z2" && $5 == h { print $7 }'; }
+pp=$(peak both.pv pf permeable) pi=$(peak both.pv pf impermeable) pm=$(peak mid.pv pf leaky)
+awk -v a="$pp" -v b="$pi" -v m="$pm" 'BEGIN { lo = a < b ? a : b; hi = a < b ? b : a; exit !(m > lo && m < hi && hi > 1.05 * lo) }' &&
+    pass finite-chi-between-the-limits || fail finite-chi-between-the-limits "pf at 2 m: permeable $pp, impermeable $pi, chi=1e-7 $pm"
+
+refuse leaky-needs-chi 2 "needs chi=" pvkernel $small hydraulic=leaky
+refuse chi-needs-leaky 2 "add leaky" pvkernel $small chi=1e-7
+refuse chi-negative 2 "chi" pvkernel $small hydraulic=leaky chi=-1
+refuse leaky-elastic 2 "saturated soil" pvkernel $small hydraulic=leaky chi=1e-7 soil=paper-elastic
+
+# the study's recipe (pipelines/leaky.mk), one speed and one chi
+if command -v gnuplot > /dev/null; then
+    (cd "$top" && make -s -f pipelines/leaky.mk BIN="$(dirname "$(command -v pvkernel)")" OUT="$T/lk" SPEEDS=70 \
+        CHIS=1e-7 TOL=1e-2 > "$T/lk.log" 2>&1)
+    expect_rc=$?
+    [ "$expect_rc" -eq 0 ] && pass study-runs || fail study-runs "make -f pipelines/leaky.mk: $(tail -3 "$T/lk.log")"
+    awk "$AWK_NUM"'!/^#/ { if ($1 == "inf" || $1 == "1e-7" || $1 == "0") { rows++; for (i = 2; i <= 4; i++) num($i) } }
+        END { exit !(rows == 3 && nonnum == 0) }' "$T/lk/leaky-70.txt" && pass study-table || fail study-table "$(cat "$T/lk/leaky-70.txt")"
+    check study-picture test -s "$T/lk/leaky.png"
+fi
