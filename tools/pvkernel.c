@@ -279,6 +279,9 @@ static void parse_case(const pv_args *a, job *jb)
     pv_resolution_for(jb->tol, &gc->soil, gc->V, gc->Omega, pv_get_double(a, "ae"), &jb->res);
     gc->proj.M = pv_is_set(a, "modes") ? (int)pv_get_int(a, "modes") : jb->res.modes;
     gc->proj.accuracy = pv_is_set(a, "accuracy") ? (int)pv_get_int(a, "accuracy") : jb->res.accuracy;
+    /* what tol chose goes into history.resolved with the rest */
+    pv_args_resolve((pv_args *)a, "modes", gc->proj.M);
+    pv_args_resolve((pv_args *)a, "accuracy", gc->proj.accuracy);
     if (pv_parse_hydraulic_list(pv_get_string(a, "hydraulic"), gc->hyd, &gc->nhyd, &err))
         pv_tool_die(&tool, &err);
     int leaky = 0;
@@ -354,6 +357,8 @@ static void make_grid(const pv_args *a, job *jb)
             grid.nq = pv_smooth_even((size_t)ceil(need));
         }
         if (pv_get_int(a, "nq") > 0) grid.nq = (size_t)pv_get_int(a, "nq");
+        pv_args_resolve((pv_args *)a, "window", T);
+        pv_args_resolve((pv_args *)a, "nq", (double)grid.nq);
         nq = grid.nq;
         jb->dq = grid.dq;
         /* a real signal: H(-q) = conj H(q), so the q > 0 half says everything

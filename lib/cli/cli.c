@@ -561,6 +561,18 @@ size_t pv_get_list(const pv_args *a, const char *name, const double **out)
     return v ? v->nlist : 0;
 }
 
+int pv_args_resolve(pv_args *a, const char *name, double value)
+{
+    int i = find_param(a->t, name);
+    if (i < 0 || a->v[i].given) return -1;
+    const pv_param *p = &a->t->params[i];
+    if (p->type == PV_P_INT) a->v[i].l = (long)value;
+    else if (p->type == PV_P_DOUBLE) a->v[i].d = value;
+    else return -1;
+    a->v[i].have = 1;
+    return 0;
+}
+
 int pv_is_set(const pv_args *a, const char *name)
 {
     int i = find_param(a->t, name);

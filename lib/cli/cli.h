@@ -59,6 +59,9 @@ int pv_get_bool(const pv_args *a, const char *name);
 /* Returns the number of values; *out is owned by a. */
 size_t pv_get_list(const pv_args *a, const char *name, const double **out);
 int pv_is_set(const pv_args *a, const char *name); /* given on the command line/par file */
+/* A numeric parameter not given, whose value the tool derived (pvkernel's
+ * modes from tol): history.resolved then records it. -1 if given or unknown. */
+int pv_args_resolve(pv_args *a, const char *name, double value);
 size_t pv_args_nfiles(const pv_args *a);
 const char *pv_args_file(const pv_args *a, size_t i);
 /* "key=value ..." of all parameters that have a value, in SI, then the input

@@ -83,3 +83,10 @@ run pvkernel modes=4 nq=2 accuracy=1 py=3,-3 pz=2,2
 expect points-run 0
 pvinfo "$T/out" > pts.txt
 check points-named has pts.txt "names=y0:z0,y3:z2,y-3:z2"
+
+# what tol chose is in history.resolved, and running with it reproduces the stream
+pvkernel speed=250km/h y=0 tol=1e-2 > tolrun.pv
+res=$(pvinfo tolrun.pv | awk '/history.resolved: pvkernel/ { for (i = 1; i <= NF; i++) if ($i ~ /^(window|nq|modes|accuracy)=/) printf "%s ", $i; exit }')
+check resolved-names-the-resolution sh -c "echo '$res' | grep -q 'window=.*nq=.*modes=8 accuracy=1'"
+pvkernel speed=250km/h y=0 tol=1e-2 $res > again.pv
+check resolved-reproduces sh -c "'$top/tests/samestream.sh' tolrun.pv again.pv > /dev/null"
