@@ -91,7 +91,12 @@ tests: $(TESTS) tools
 
 $(B)/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(PV_CPPFLAGS) $(CPPFLAGS) $(PV_CFLAGS) $(CFLAGS) $(PV_VARIANT_CFLAGS) $(PV_VERSION_FLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(PV_CPPFLAGS) $(CPPFLAGS) $(PV_CFLAGS) $(CFLAGS) $(PV_VARIANT_CFLAGS) $(PV_VERSION_FLAGS) $(PV_CX_FLAGS) -MMD -MP -c $< -o $@
+
+# the half-space's complex arithmetic: moduli from 1e-12 to 1e12, so the
+# textbook division (no rescaling, no Annex G special cases) is safe and
+# inlined instead of a libgcc call per operation (measured in make bench)
+$(B)/lib/ground/halfspace.o $(B)/lib/ground/projection.o: PV_CX_FLAGS = -fcx-limited-range
 
 $(VERSION_OBJ): $(VERSION_H)
 $(VERSION_OBJ): PV_VERSION_FLAGS = -include $(VERSION_H)
