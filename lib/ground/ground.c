@@ -50,7 +50,7 @@ int pv_ground_at(const pv_ground_case *gc, double q, double complex *C, double c
     int rc = 0;
     /* surface receivers on the footprint's nodes reuse the compliance's G */
     int keep = 0;
-    for (size_t r = 0; r < gc->nr; r++) keep |= gc->rc[r].z == 0.0 && fabs(gc->rc[r].y) <= gc->proj.a;
+    for (size_t r = 0; r < gc->nr; r++) keep |= pv_receiver_on_footprint(&gc->rc[r], gc->proj.a);
     double complex(*Gkeep)[4][4] = NULL;
     if (C && R && keep && !(Gkeep = malloc(Q.n * (size_t)gc->nhyd * sizeof *Gkeep))) {
         pv_quad_free(&Q);

@@ -99,7 +99,7 @@ int pv_quad_build(pv_quad *Q, const pv_hs_freq *hf, double q, double ymax, const
     kc[nk++] = csqrt(hf->L2[0]);
     kc[nk++] = csqrt(hf->L2[2]);
     double nu = creal(hf->lambda) / (2.0 * creal(hf->lambda + hf->mu));
-    kc[nk++] = kc[1] * (1.0 + nu) / (0.87 + 1.12 * nu); /* Viktorov's c_R / c_s */
+    kc[nk++] = pv_rayleigh_from_s(kc[1], nu);
     double kmax = 0;
     for (int i = 0; i < nk; i++) kmax = fmax(kmax, fabs(creal(kc[i])));
     double P = o->pmax > 0 ? o->pmax
@@ -371,7 +371,7 @@ int pv_project_receivers_cases(const pv_hs_freq *hf, int nhyd, const pv_hydrauli
             break;
         }
         const pv_quad *Qr = shared ? Q : &Qown;
-        int kept = shared && z == 0.0 && Gkeep;
+        int kept = shared && Gkeep && pv_receiver_on_footprint(&rc[r], a);
         for (size_t n0 = 0; n0 < Qr->n; n0 += CHUNK) {
             int nb = (int)(Qr->n - n0 < CHUNK ? Qr->n - n0 : CHUNK);
             for (int t = 0; t < nb; t++) {

@@ -7,6 +7,7 @@
 #define PV_PROJECTION_H
 
 #include <complex.h>
+#include <math.h>
 #include <stddef.h>
 
 #include "halfspace.h"
@@ -36,6 +37,13 @@ void pv_quad_free(pv_quad *Q);
 typedef struct {
     double y, z;
 } pv_receiver;
+
+/* A surface receiver on the footprint (z = 0, |y| <= a) integrates on the
+ * footprint's own nodes, where the compliance's G serves it as well. */
+static inline int pv_receiver_on_footprint(const pv_receiver *r, double a)
+{
+    return r->z == 0.0 && fabs(r->y) <= a;
+}
 
 /* Number of modal unknowns: 3 M, ordered X_0..X_{M-1}, Y_0..Y_{M-1}, Z_0..Z_{M-1}
  * (Y_0 is identically zero: sin(0 y) = 0). */

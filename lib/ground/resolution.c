@@ -6,7 +6,7 @@ double pv_rayleigh_speed(const pv_soil *s)
 {
     double cs = pv_soil_cs(s), cp = pv_soil_cp_undrained(s);
     double nu = (cp * cp - 2 * cs * cs) / (2 * (cp * cp - cs * cs));
-    return cs * (0.87 + 1.12 * nu) / (1 + nu);
+    return 1.0 / creal(pv_rayleigh_from_s(1.0 / cs, nu)); /* slowness to slowness */
 }
 
 void pv_resolution_for(double tol, const pv_soil *s, double V, double Omega, double a, pv_resolution *r)

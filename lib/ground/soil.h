@@ -3,6 +3,8 @@
 #ifndef PV_SOIL_H
 #define PV_SOIL_H
 
+#include <complex.h>
+
 #include "pv_common.h"
 
 typedef struct {
@@ -27,6 +29,14 @@ int pv_soil_check(const pv_soil *s, pv_err *err);
  * sqrt((lambda + 2 mu + alpha^2 M)/rho) (drained for an elastic soil). */
 double pv_soil_cs(const pv_soil *s);
 double pv_soil_cp_undrained(const pv_soil *s);
+
+/* The Rayleigh wave number from the S wave number k_s (or slowness from
+ * slowness) for Poisson's ratio nu, by Viktorov's approximation
+ * c_R / c_s = (0.87 + 1.12 nu) / (1 + nu). */
+static inline double complex pv_rayleigh_from_s(double complex ks, double nu)
+{
+    return ks * (1.0 + nu) / (0.87 + 1.12 * nu);
+}
 
 #endif
 
