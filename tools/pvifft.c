@@ -75,6 +75,22 @@ typedef struct {
 
 static double nan_max(double a, double b) { return isnan(a) || isnan(b) ? NAN : a > b ? a : b; }
 
+/* The quantity of an output component: 0 u, 1 v, 2 a, 3 p (one unit each). */
+static int group_of(const outcomp *o) { return (int)(strchr("uvap", o->group) - "uvap"); }
+
+/* A series worth judging: its peak at least 1e-3 of its quantity's largest
+ * (uy on the centre line is round-off). */
+static int significant(const double *x, size_t N, const outcomp *o, const double *gpeak)
+{
+    return fabs(x[pv_argmax_abs(x, N)]) > 1e-3 * gpeak[group_of(o)];
+}
+
+/* Index into one q's values of input component base, receiver r, case h, harmonic k. */
+static size_t lidx(const collected *c, int base, size_t r, size_t h, size_t k)
+{
+    return (size_t)base + c->nc * (r + c->nr * (h + c->nh * k));
+}
+
 static void fail_at(const char *name, long frame, const char *fmt, const char *detail)
 {
     pv_tool_fail(&tool, PV_ERR_FORMAT, "%s frame %ld: %s%s", name, frame, fmt, detail ? detail : "");
@@ -346,18 +362,15 @@ static void set_common_axes(pv_frame *f, const collected *c, const outcomp *oc, 
 static void warn_window(const double *u, size_t N, const outcomp *oc, size_t noc,
                         const collected *c, const double *gpeak, double edge, double t0, double T)
 {
-    const char groups[] = "uvap";
     double worst = 0;
     const char *wname = "";
     size_t wr = 0, wh = 0;
     size_t nser = noc * c->nr * c->nh;
     for (size_t s = 0; s < nser; s++) {
         const outcomp *o = &oc[s % noc];
-        int g = (int)(strchr(groups, o->group) - groups);
         const double *x = u + N * s;
-        double pk = fabs(x[pv_argmax_abs(x, N)]);
-        if (!(pk > 1e-3 * gpeak[g]) || !c->ground[(s / noc) % c->nr])
-            continue; /* a series at round-off (uy on the centre line), or on the embankment */
+        if (!significant(x, N, o, gpeak) || !c->ground[(s / noc) % c->nr])
+            continue; /* a series at round-off, or on the embankment */
         double r = pv_err_window(x, N);
         if (r > worst) {
             worst = r;
@@ -386,29 +399,39 @@ static void warn_window(const double *u, size_t N, const outcomp *oc, size_t noc
                     "pvkernel%s\n", tool.name, T, msg, fit_bad ? " or use align=train" : "");
 }
 
-/* The series against the same series from the .half components: the largest
- * |u_half(t)| into *pk_half, and max over t of |u(t) - u_half(t)| returned;
- * c0 holds the series' complex history (constant part) and ch (harmonic
- * part), both kept. */
+/* The complex history of one series from input component base: the
+ * constant-load harmonics summed into c0, the others into ch. */
+static void series_history(pv_ifft *p, const collected *c, int base, int deriv, size_t r, size_t h, int hsel,
+                           double complex *c0, double complex *ch, double complex *tmp, size_t N)
+{
+    for (size_t j = 0; j < N; j++)
+        c0[j] = ch[j] = 0;
+    for (size_t k = 0; k < c->nk; k++) {
+        if (hsel >= 0 && (size_t)hsel != k)
+            continue;
+        pv_ifft_apply(p, c->L + lidx(c, base, r, h, k), c->per, c->omega[k], deriv, tmp);
+        double complex *acc = c->omega[k] == 0 ? c0 : ch;
+        for (size_t j = 0; j < N; j++)
+            acc[j] += tmp[j];
+    }
+}
+
+/* The series u (c0 + ch, from series_history) against the same series from
+ * the .half components: max over t of |u(t) - u_half(t)| returned, the
+ * largest |u_half(t)| into *pk_half. */
 static double half_distance(pv_ifft *p, const collected *c, const outcomp *o, size_t r, size_t h, int hsel,
                             const double complex *c0, const double complex *ch, double complex *tmp, size_t N,
                             double *pk_half)
 {
-    double complex *acc = pv_tool_alloc(&tool, N, sizeof *acc);
-    for (size_t k = 0; k < c->nk; k++) {
-        if (hsel >= 0 && (size_t)hsel != k)
-            continue;
-        size_t off = (size_t)o->half + c->nc * (r + c->nr * (h + c->nh * k));
-        pv_ifft_apply(p, c->L + off, c->per, c->omega[k], o->deriv, tmp);
-        for (size_t j = 0; j < N; j++)
-            acc[j] += tmp[j];
-    }
+    double complex *h0 = pv_tool_alloc(&tool, 2 * N, sizeof *h0), *hh = h0 + N;
+    series_history(p, c, o->half, o->deriv, r, h, hsel, h0, hh, tmp, N);
     double d = 0, pk = 0;
     for (size_t j = 0; j < N; j++) {
-        d = fmax(d, fabs(creal(c0[j]) + creal(ch[j]) - creal(acc[j])));
-        pk = fmax(pk, fabs(creal(acc[j])));
+        double uh = creal(h0[j]) + creal(hh[j]);
+        d = fmax(d, fabs(creal(c0[j]) + creal(ch[j]) - uh));
+        pk = fmax(pk, fabs(uh));
     }
-    free(acc);
+    free(h0);
     *pk_half = pk;
     return d;
 }
@@ -422,7 +445,7 @@ static void series_spectrum(const collected *c, const outcomp *o, size_t r, size
         for (size_t k = 0; k < c->nk; k++) {
             if (hsel >= 0 && (size_t)hsel != k)
                 continue;
-            double complex x = c->L[n * c->per + (size_t)o->base + c->nc * (r + c->nr * (h + c->nh * k))];
+            double complex x = c->L[n * c->per + lidx(c, o->base, r, h, k)];
             if (o->deriv > 0) {
                 double complex m = -I * (c->omega[k] + c->q[n] * c->V);
                 x *= o->deriv == 1 ? m : m * m;
@@ -436,15 +459,14 @@ static void series_spectrum(const collected *c, const outcomp *o, size_t r, size
 /* The a-posteriori error estimates of each receiver (errest.h), the worst
  * over its components and cases (series at round-off, below 1e-3 of their
  * quantity's largest peak, aside), as metadata lists over the receiver axis;
- * a warning when their sum exceeds the tol= the stream was computed for. */
+ * a warning when their sum exceeds tol (NULL: no warning). */
 static void estimate_errors(const collected *c, const outcomp *oc, size_t noc, int hsel, const double *u,
-                            const double *dhalf, size_t N, const double *gpeak, int warn, pv_frame *out)
+                            const double *dhalf, size_t N, const double *gpeak, const double *tol, pv_frame *out)
 {
     enum { E_WIN, E_QMAX, E_SAMP, E_MODES, E_SUM, E_HIST, NE };
     static const char *const key[NE] = {"error.window", "error.qmax",     "error.sampling",
                                         "error.modes",  "error.estimate", "error.modes.history"};
     const size_t nser = noc * c->nr * c->nh;
-    const char groups[] = "uvap";
     double quad = 0;
     const char *qtext = pv_meta_get(&c->first.meta, PV_KEY_ERROR_QUADRATURE);
     if (qtext && pv_meta_get_double(&c->first.meta, PV_KEY_ERROR_QUADRATURE, &quad))
@@ -456,10 +478,9 @@ static void estimate_errors(const collected *c, const outcomp *oc, size_t noc, i
         for (size_t r = 0; r < c->nr; r++)
             for (size_t o = 0; o < noc; o++) {
                 const double *x = u + N * (o + noc * (r + c->nr * h));
-                double pk = fabs(x[pv_argmax_abs(x, N)]);
-                int g = (int)(strchr(groups, oc[o].group) - groups);
-                if (!(pk > 1e-3 * gpeak[g]))
+                if (!significant(x, N, &oc[o], gpeak))
                     continue;
+                double pk = fabs(x[pv_argmax_abs(x, N)]);
                 series_spectrum(c, &oc[o], r, h, hsel, X);
                 size_t sr = o + noc * (r + c->nr * h);
                 double dh = dhalf[sr], pkh = dhalf[nser + sr];
@@ -486,12 +507,10 @@ static void estimate_errors(const collected *c, const outcomp *oc, size_t noc, i
                                                "or not pvcouple's)");
     pv_meta_set(&out->meta, "error.parts", "estimate = window + qmax + sampling%s%s (docs/ACCURACY.md)",
                 have_modes ? " + modes" : "", qtext ? " + quadrature" : "");
-    double tol = 0;
-    if (warn && worst < c->nr && pv_meta_get(&c->first.meta, PV_KEY_TOL) &&
-        !pv_meta_get_double(&c->first.meta, PV_KEY_TOL, &tol) && e[E_SUM * c->nr + worst] > tol)
+    if (tol && worst < c->nr && e[E_SUM * c->nr + worst] > *tol)
         fprintf(stderr, "%s: warning: estimated error %.2g at %s exceeds tol=%g (window %.2g, qmax %.2g, "
                         "sampling %.2g, modes %.2g, quadrature %.2g)\n", tool.name, e[E_SUM * c->nr + worst],
-                c->recv.labels[worst], tol, e[E_WIN * c->nr + worst], e[E_QMAX * c->nr + worst],
+                c->recv.labels[worst], *tol, e[E_WIN * c->nr + worst], e[E_QMAX * c->nr + worst],
                 e[E_SAMP * c->nr + worst], e[E_MODES * c->nr + worst], quad);
     free(e);
     free(X);
@@ -525,22 +544,11 @@ static void transform_all(const collected *c, const outcomp *oc, size_t noc, int
      * half-modes solution (-1: none) */
     size_t nser = noc * c->nr * c->nh;
     double *dhalf = tr->dhalf = pv_tool_alloc(&tool, 2 * nser, sizeof *dhalf);
-    const char groups[] = "uvap";
     for (size_t h = 0; h < c->nh; h++)
         for (size_t r = 0; r < c->nr; r++)
             for (size_t o = 0; o < noc; o++) {
-                for (size_t j = 0; j < N; j++)
-                    c0[j] = ch[j] = 0;
-                for (size_t k = 0; k < c->nk; k++) {
-                    if (hsel >= 0 && (size_t)hsel != k)
-                        continue;
-                    size_t off = (size_t)oc[o].base + c->nc * (r + c->nr * (h + c->nh * k));
-                    pv_ifft_apply(tr->p, c->L + off, c->per, c->omega[k], oc[o].deriv, tmp);
-                    double complex *acc = c->omega[k] == 0 ? c0 : ch;
-                    for (size_t j = 0; j < N; j++)
-                        acc[j] += tmp[j];
-                }
-                int g = (int)(strchr(groups, oc[o].group) - groups);
+                series_history(tr->p, c, oc[o].base, oc[o].deriv, r, h, hsel, c0, ch, tmp, N);
+                int g = group_of(&oc[o]);
                 double *dst = u + N * (o + noc * (r + c->nr * h));
                 size_t sr = o + noc * (r + c->nr * h);
                 dhalf[sr] = dhalf[nser + sr] = -1;
@@ -563,12 +571,10 @@ static void transform_all(const collected *c, const outcomp *oc, size_t noc, int
 static double worst_sampling(const collected *c, const outcomp *oc, size_t noc, const double *u, size_t N,
                              const double *gpeak)
 {
-    const char groups[] = "uvap";
     double w = 0;
     for (size_t s = 0; s < noc * c->nr * c->nh; s++) {
         const double *x = u + N * s;
-        int g = (int)(strchr(groups, oc[s % noc].group) - groups);
-        if (fabs(x[pv_argmax_abs(x, N)]) > 1e-3 * gpeak[g])
+        if (significant(x, N, &oc[s % noc], gpeak))
             w = fmax(w, pv_err_sampling(x, N));
     }
     return w;
@@ -586,7 +592,8 @@ static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
     pv_meta_get_double(&c->first.meta, "train.length", &Ltrain);
     double t0 = pv_get_choice(a, "align") == 1 ? Ltrain / (2 * c->V) - T / 2 : -T / 2;
     double tol = 5e-3;
-    if (pv_meta_get(&c->first.meta, PV_KEY_TOL) && pv_meta_get_double(&c->first.meta, PV_KEY_TOL, &tol))
+    int has_tol = pv_meta_get(&c->first.meta, PV_KEY_TOL) != NULL;
+    if (has_tol && pv_meta_get_double(&c->first.meta, PV_KEY_TOL, &tol))
         pv_tool_fail(&tool, PV_ERR_FORMAT, "'%s' is not a number", PV_KEY_TOL);
     transformed tr;
     for (pad = autopad ? 2 : pad;; pad *= 2) {
@@ -625,7 +632,7 @@ static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
     if (hsel >= 0)
         pv_meta_set(&out->meta, "ifft.harmonic.index", "%d", hsel);
     pv_meta_set(&out->meta, "units", "ux uy uz: m, vx vy vz: m/s, ax ay az: m/s^2, pf: Pa");
-    estimate_errors(c, oc, noc, hsel, u, dhalf, N, peak, pv_get_bool(a, "warn"), out);
+    estimate_errors(c, oc, noc, hsel, u, dhalf, N, peak, pv_get_bool(a, "warn") && has_tol ? &tol : NULL, out);
     free(dhalf);
     if (pv_get_bool(a, "warn"))
         warn_window(u, N, oc, noc, c, peak, pv_get_double(a, "edge") > 0 ? pv_get_double(a, "edge") : tol / 2,
@@ -679,7 +686,7 @@ static void spectrum(const collected *c, const outcomp *oc, size_t noc, int hsel
                 for (size_t k = 0; k < c->nk; k++) {
                     if (hsel >= 0 && (size_t)hsel != k)
                         continue;
-                    size_t e = (size_t)oc[o].base + c->nc * (r + c->nr * (h + c->nh * k));
+                    size_t e = lidx(c, oc[o].base, r, h, k);
                     for (size_t n = 0; n < c->nq; n++) {
                         long i = (long)n + off[k] - first;
                         if (i < 0 || i >= (long)nf)

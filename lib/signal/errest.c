@@ -2,12 +2,7 @@
 
 #include <math.h>
 
-static double peak_abs(const double *x, size_t n, size_t step)
-{
-    double m = 0;
-    for (size_t i = 0; i < n; i += step) m = fmax(m, fabs(x[i]));
-    return m;
-}
+#include "vibmeasure.h"
 
 /* sum |X| over [i0, i1) of both ends */
 static double band(const double complex *X, size_t nq, size_t i0, size_t i1)
@@ -27,6 +22,7 @@ double pv_err_qmax(const double complex *X, size_t nq, double dq, double peak)
     return tail * dq / (2 * M_PI) / peak;
 }
 
+/* max |x| over [i0, i1) */
 static double maxabs_range(const double *x, size_t i0, size_t i1)
 {
     double m = 0;
@@ -36,7 +32,7 @@ static double maxabs_range(const double *x, size_t i0, size_t i1)
 
 double pv_err_window(const double *x, size_t n)
 {
-    double pk = peak_abs(x, n, 1);
+    double pk = maxabs_range(x, 0, n);
     if (!(pk > 0) || n < 40) return 0;
     size_t w = (size_t)ceil(0.025 * (double)n), m = n / 10;
     double edge = fmax(maxabs_range(x, 0, w), maxabs_range(x, n - w, n));
@@ -50,9 +46,7 @@ double pv_err_window(const double *x, size_t n)
 double pv_err_sampling(const double *x, size_t n)
 {
     if (n < 3) return 0;
-    size_t j = 0;
-    for (size_t i = 1; i < n; i++)
-        if (fabs(x[i]) > fabs(x[j])) j = i;
+    size_t j = pv_argmax_abs(x, n);
     double pk = fabs(x[j]), d = 0;
     if (!(pk > 0)) return 0;
     /* the steeper side: at a kink of slope s the peak lies within dt/2 of a
