@@ -155,7 +155,7 @@ typedef struct {
 typedef struct worker {
     stream *S;
     pv_couple_plan *plan, *check;
-    double complex *ut, *ub, *Tg, *T, *outc;
+    double complex *ut, *ub, *Tg, *T;
     pv_frame fc, fr;
     pv_qframe qf;
     pv_frame fo;
@@ -174,7 +174,6 @@ static void worker_init(worker *w, stream *S, int check)
         if (!(w->check = pv_couple_plan_new(&Ec, S->Mk, &err))) pv_tool_die(&tool, &err);
     }
     size_t n3 = 3 * (size_t)S->E.M, Nk = 3 * (size_t)S->Mk;
-    w->outc = pv_tool_alloc(&tool, 4 * (S->nr + 2), sizeof *w->outc);
     w->ut = pv_tool_alloc(&tool, n3, sizeof *w->ut);
     w->ub = pv_tool_alloc(&tool, n3, sizeof *w->ub);
     w->Tg = pv_tool_alloc(&tool, Nk, sizeof *w->Tg);
@@ -185,7 +184,6 @@ static void worker_free(worker *w)
 {
     pv_couple_plan_free(w->plan);
     pv_couple_plan_free(w->check);
-    free(w->outc);
     free(w->ut);
     free(w->ub);
     free(w->Tg);
@@ -235,10 +233,11 @@ static void check_frames(const stream *S, const pv_ground_case *gc, const pv_fra
                      (unsigned long long)fr->count, S->nh * S->nr * 4 * Nk);
 }
 
-/* One hydraulic case h of one q with a plan of M modes: the receivers, the
- * rail and the top into out (this case's block of 4 (nr + 2) values). */
+/* One hydraulic case h of one q with a plan of M modes: ux uy uz pf at the
+ * receivers, the rail and the top into out[r * stride + i] (the rail's and
+ * the top's other components stay as they are: zero in a new frame). */
 static void solve_case(worker *W, pv_couple_plan *plan, int M, double q, double w, const pv_frame *fc,
-                       const pv_frame *fr, size_t h, double complex *out, pv_couple_out *co)
+                       const pv_frame *fr, size_t h, double complex *out, size_t stride, pv_couple_out *co)
 {
     const stream *S = W->S;
     pv_err err = {0};
@@ -255,13 +254,13 @@ static void solve_case(worker *W, pv_couple_plan *plan, int M, double q, double 
             double complex v = 0;
             const double complex *Rr = R + ((h * nr + r) * 4 + i) * Nk;
             for (size_t j = 0; j < Nk; j++) v += Rr[j] * W->T[j];
-            out[r * 4 + i] = v;
+            out[r * stride + (size_t)i] = v;
         }
     /* rail: its vertical displacement (the mean of w_top, or of the plate for
      * sleeper=mortar, over its strip); top: the centre line y = 0 */
-    out[nr * 4 + 2] = co->w_rail;
-    out[(nr + 1) * 4 + 0] = co->top0[0];
-    out[(nr + 1) * 4 + 2] = co->top0[2];
+    out[nr * stride + 2] = co->w_rail;
+    out[(nr + 1) * stride + 0] = co->top0[0];
+    out[(nr + 1) * stride + 2] = co->top0[2];
 }
 
 /* Components per receiver: ux uy uz pf, and with the mode check the same
@@ -280,15 +279,11 @@ static void *solve_q(void *arg)
     size_t nrec = S->nr + 2, nc = ncomp(S);
     for (size_t h = 0; h < S->nh; h++) {
         pv_couple_out co;
-        solve_case(W, W->plan, S->E.M, q, w, &W->fc, &W->fr, h, W->outc, &co);
+        solve_case(W, W->plan, S->E.M, q, w, &W->fc, &W->fr, h, out + h * nrec * nc, nc, &co);
         W->fz[h] = creal(co.Fz_ground);
         W->rcq[h] = co.rcond;
-        for (size_t r = 0; r < nrec; r++)
-            for (int i = 0; i < 4; i++) out[(h * nrec + r) * nc + (size_t)i] = W->outc[r * 4 + i];
-        if (!W->check) continue;
-        solve_case(W, W->check, S->Mc, q, w, &W->fc, &W->fr, h, W->outc, &co);
-        for (size_t r = 0; r < nrec; r++)
-            for (int i = 0; i < 4; i++) out[(h * nrec + r) * nc + 4 + (size_t)i] = W->outc[r * 4 + i];
+        if (W->check) /* the .half components, beside */
+            solve_case(W, W->check, S->Mc, q, w, &W->fc, &W->fr, h, out + h * nrec * nc + 4, nc, &co);
     }
     return NULL;
 }
