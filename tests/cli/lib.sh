@@ -182,5 +182,3 @@ sel_maxrel() {
               n++; if (d > dm) dm = d; if (x > am) am = x }
             END { if (!n || bad || !am) print "nan"; else printf "%.3g\n", dm / am }'
 }
-            END { if (!n || !am) print "nan"; else printf "%.3g\n", dm / am }'
-}

@@ -13,8 +13,10 @@ declare -A allowed=(
     [frames]="base frames"
     [ground]="base frames ground"
     [track]="base frames ground track"
-    [signal]="base frames signal"
-    [chain]="base frames ground track signal chain"
+    [load]="base frames load"
+    [measure]="base frames measure"
+    [signal]="base frames measure signal"
+    [chain]="base frames ground track load measure signal chain"
     [cli]="base frames cli"
 )
 declare -A layer_of
@@ -48,7 +50,7 @@ check includes-were-read test "$n" -gt 50
 
 # The compiled physics: no reference to the command line or the tool runtime.
 arch=$(dirname "${PV_BIN:-$top/build/rel/bin}")/lib
-for l in ground track signal frames base; do
+for l in ground track load measure signal frames base; do
     a=$arch/libpv$l.a
     [ -f "$a" ] || { fail "archive-$l" "no $a"; continue; }
     u=$(nm -u "$a" 2>/dev/null | awk '{ print $NF }' | grep -E '^pv_(tool|args|usage|get_)' | sort -u | tr '\n' ' ')
@@ -65,3 +67,10 @@ done
 for t in pvcat pvdump pvgen pvinfo pvload pvkernel pvcouple; do
     check "no-fftw/$t" sh -c "! ldd \"\$(command -v $t)\" | grep -q fftw"
 done
+
+# Every shell script of the suite and the recipes parses: a sourced lib.sh
+# with a syntax error stops defining helpers at the error and prints a line
+# into every test's output that check.sh would not count.
+unparsed=$(find "$top/tests" "$top/.ci" "$top/examples" "$top/pipelines" -name '*.sh' -o -path "$top/.ci/*" -type f 2>/dev/null |
+    sort -u | while read -r s; do bash -n "$s" 2>/dev/null || echo "${s#$top/}"; done)
+check shell-scripts-parse test -z "$unparsed"
