@@ -10,6 +10,10 @@ log=$(mktemp); trap 'rm -f "$log"' EXIT
 cd "$top" # tests find their data (e.g. tests/fuzz/corpus) relative to the top
 for b in "$@"; do
     variant=$(basename "$b")
+    # one time scale per build for every suite (tests/cli/lib.sh, "Time limits");
+    # a failed measurement leaves it unset, and each suite measures and says so
+    scale=${PV_TIME_SCALE:-$(PATH="$top/$b/bin:$PATH" bash -c 'suite=check; . "$1" && echo "$PV_TIME_SCALE"' _ "$here/cli/lib.sh")}
+    [[ $scale =~ ^[1-9][0-9]*$ ]] || scale=""
     for t in "$top/$b"/tests/*; do
         [ -f "$t" ] && [ -x "$t" ] || continue
         name=$(basename "$t")
@@ -22,7 +26,7 @@ for b in "$@"; do
     done
     for s in "$here"/cli/*.sh; do
         [ -f "$s" ] && [ "$(basename "$s")" != lib.sh ] || continue # lib.sh: helpers
-        out=$(PV_BIN="$top/$b/bin" PATH="$top/$b/bin:$PATH" bash "$s" 2>&1); rc=$?
+        out=$(PV_TIME_SCALE="$scale" PV_BIN="$top/$b/bin" PATH="$top/$b/bin:$PATH" bash "$s" 2>&1); rc=$?
         printf '%s\n' "$out" | sed "s#^\(PASS\|FAIL\) #\1 $variant:#" >>"$log"
         if [ $rc -ne 0 ] && ! printf '%s\n' "$out" | grep -q '^FAIL '; then
             echo "FAIL $variant:$(basename "$s"): exited $rc without a FAIL line" >>"$log"

@@ -30,8 +30,49 @@ expect() {
     fi
 }
 
+# ---- Time limits. A command that hangs is killed after a limit, but a shared
+# or slow machine (or a sanitizer build) must not look like a hang. Every
+# limit is its seconds on a quiet machine times PV_TIME_SCALE; unset, the
+# scale is measured once (tests/check.sh once per build, else here): the
+# reference run below, best of three, against the PV_TIME_REF_MS it takes on a
+# quiet two-core machine with the release build, never below 1. A machine four
+# times slower measures about 4 and gets limits four times longer.
+PV_TIME_REF_MS=${PV_TIME_REF_MS:-140}
+PV_TIME_REFERENCE=${PV_TIME_REFERENCE:-pvkernel speed=70km/h modes=2 nq=512 threads=1}
+# time_scale: prints the measured scale (an integer >= 1, rounded up).
+time_scale() {
+    local best="" t0 t1 ms i
+    for i in 1 2 3; do
+        t0=$(date +%s%N)
+        $PV_TIME_REFERENCE > /dev/null 2>&1 || { echo "time_scale: '$PV_TIME_REFERENCE' failed" >&2; return 1; }
+        t1=$(date +%s%N)
+        ms=$(((t1 - t0) / 1000000))
+        if [ -z "$best" ] || [ "$ms" -lt "$best" ]; then best=$ms; fi
+    done
+    echo $(((best + PV_TIME_REF_MS - 1) / PV_TIME_REF_MS > 1 ? (best + PV_TIME_REF_MS - 1) / PV_TIME_REF_MS : 1))
+}
+if [ -z "${PV_TIME_SCALE:-}" ]; then
+    PV_TIME_SCALE=$(time_scale) || PV_TIME_SCALE=""
+fi
+if ! [[ ${PV_TIME_SCALE:-} =~ ^[1-9][0-9]*$ ]]; then
+    echo "FAIL $suite/time-scale: PV_TIME_SCALE='${PV_TIME_SCALE:-}' is not a whole number >= 1 (measured or given)"
+    PV_TIME_SCALE=4 # the suite still runs, with the limits of a slow machine
+fi
+export PV_TIME_SCALE
+# limit SECS: prints SECS scaled to this machine.
+limit() { echo $(($1 * PV_TIME_SCALE)); }
+# within SECS CMD...: runs CMD under timeout(1) with the scaled limit; status
+# 124 when it was killed.
+within() {
+    local s
+    s=$(limit "$1")
+    shift
+    timeout "$s" "$@"
+}
+
 # refuse NAME STATUS TEXT CMD...: CMD fails with STATUS, one stderr line that
-# starts with the tool's name and holds TEXT, nothing on stdout, within 60 s.
+# starts with the tool's name and holds TEXT, nothing on stdout, within 60 s
+# (scaled: limit).
 # A streaming tool (STREAMING=1) may have passed on the frames before the
 # fault; they must then read as an incomplete stream or as one shard of a
 # grid (which pvifft refuses alone), never as a whole grid.
@@ -39,10 +80,10 @@ refuse() {
     local name=$1 want=$2 text=$3
     shift 3
     local streaming=${STREAMING:-0}
-    timeout 60 "$@" >"$T/out" 2>"$T/err"
+    within 60 "$@" >"$T/out" 2>"$T/err"
     rc=$?
     if [ "$rc" -eq 124 ]; then
-        fail "$name" "hung (killed after 60 s)"
+        fail "$name" "hung (killed after $(limit 60) s)"
     elif [ "$rc" -ne "$want" ]; then
         fail "$name" "status $rc, want $want; stderr: $(head -c 300 "$T/err")"
     elif ! grep -qF -- "$text" "$T/err"; then

@@ -67,3 +67,26 @@ grep -v 'stats' f.txt > f3.txt
 refuses finite-no-stats finite f3.txt
 sed 2d f.txt > f4.txt
 refuses finite-frame-without-stats finite f4.txt
+
+# Time limits scale with the machine: a reference run four times slower than
+# the quiet machine's measures a scale of 4 (or 5, rounded up with the fork),
+# and limits four times longer; a scale given is taken; one that is not a
+# whole number >= 1 is a FAIL line, not a silent default.
+scale_of() { # ENV...: the scale lib.sh measures or takes with ENV
+    env -u PV_TIME_SCALE "$@" bash -c 'suite=probe; . "$1"; echo "scale=$PV_TIME_SCALE"' _ "$top/tests/cli/lib.sh"
+}
+s=$(scale_of PV_TIME_REF_MS=100 PV_TIME_REFERENCE="sleep 0.4")
+[[ $s == scale=4 || $s == scale=5 ]] && pass time-scale-slow-machine || fail time-scale-slow-machine "$s"
+s=$(scale_of PV_TIME_REF_MS=100000 PV_TIME_REFERENCE="true")
+[ "$s" = scale=1 ] && pass time-scale-at-least-one || fail time-scale-at-least-one "$s"
+s=$(scale_of PV_TIME_SCALE=7)
+[ "$s" = scale=7 ] && pass time-scale-given || fail time-scale-given "$s"
+s=$(scale_of PV_TIME_SCALE=0.5)
+grep -q '^FAIL probe/time-scale: ' <<<"$s" && pass time-scale-bad-refused || fail time-scale-bad-refused "$s"
+s=$(scale_of PV_TIME_REFERENCE=false)
+grep -q '^FAIL probe/time-scale: ' <<<"$s" && pass time-scale-failed-reference || fail time-scale-failed-reference "$s"
+check limit-scaled sh -c '[ "$1" -eq $((60 * PV_TIME_SCALE)) ]' _ "$(limit 60)"
+t0=$SECONDS
+PV_TIME_SCALE=1 within 1 sleep 30
+st=$?
+[ "$st" -eq 124 ] && [ $((SECONDS - t0)) -lt 10 ] && pass within-kills-a-hang || fail within-kills-a-hang "status $st after $((SECONDS - t0)) s"

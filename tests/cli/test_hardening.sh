@@ -26,7 +26,7 @@ case ${PV_BIN:-} in
        sh -c 'ulimit -v 400000; exec pvkernel speed=70km/h modes=2 nq=512 threads=256'
    refuse two-threads-without-memory 2 "lower threads=" \
        sh -c 'ulimit -v 400000; exec pvkernel speed=70km/h modes=2 nq=512 threads=2'
-   run sh -c 'ulimit -v 400000; exec timeout 60 pvkernel speed=70km/h modes=2 nq=64 threads=1 > /dev/null'
+   run sh -c "ulimit -v 400000; exec timeout $(limit 60) pvkernel speed=70km/h modes=2 nq=64 threads=1 > /dev/null"
    expect one-thread-in-little-memory 0 ;;
 esac
 

@@ -38,6 +38,7 @@ pvgen par=gen.par > p.pv && run pvinfo p.pv
 check par-file has "$T/out" "axis 1: time       n=5"
 
 # A terminal where a frame stream belongs: usage or a refusal, never a wait.
+# script(1) gives the terminal: a test dependency, whose absence fails.
 if command -v script >/dev/null 2>&1 && script -qec true /dev/null </dev/null >/dev/null 2>&1; then
     script -qec "pvinfo" /dev/null </dev/null >tty.out 2>&1; rc=$?
     [ $rc -eq 2 ] && has tty.out "usage: pvinfo" && pass tty-bare-shows-usage ||
@@ -60,5 +61,5 @@ if command -v script >/dev/null 2>&1 && script -qec true /dev/null </dev/null >/
     [ $rc -eq 0 ] && has tty.out "1 frame" && pass tty-with-file-runs ||
         fail tty-with-file-runs "status $rc: $(head -c 200 tty.out)"
 else
-    echo "# script(1) unavailable: terminal checks covered by test_cli tool/* only"
+    fail tty-checks "script(1) cannot give a terminal here (util-linux's bsdutils, .ci/deps): the terminal checks need it"
 fi

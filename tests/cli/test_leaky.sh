@@ -34,7 +34,10 @@ refuse chi-negative 2 "chi" pvkernel $small hydraulic=leaky chi=-1
 refuse leaky-elastic 2 "saturated soil" pvkernel $small hydraulic=leaky chi=1e-7 soil=paper-elastic
 
 # the study's recipe (pipelines/leaky.mk), one speed and one chi
-if command -v gnuplot > /dev/null; then
+# (gnuplot draws its picture: a test dependency, .ci/deps; missing, the study fails)
+if ! command -v gnuplot > /dev/null; then
+    fail study-runs "gnuplot is not installed (gnuplot-nox, .ci/deps): the study draws a picture"
+else
     (cd "$top" && make -s -f pipelines/leaky.mk BIN="$(dirname "$(command -v pvkernel)")" OUT="$T/lk" SPEEDS=70 \
         CHIS=1e-7 TOL=1e-2 > "$T/lk.log" 2>&1)
     expect_rc=$?

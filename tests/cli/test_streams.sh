@@ -86,15 +86,26 @@ check npy-stdout-nothing-written sh -c "[ ! -s '$T/out' ]"
 run pvdump format=npy out=arr select=component:uy c.pv
 check npy-files sh -c "[ -f arr_000.npy ] && [ -f arr_001.npy ] && [ -f arr_002.npy ] && ! ls arr_*.tmp 2>/dev/null"
 check npy-select-shape sh -c "head -c 128 arr_002.npy | grep -aqF \"'shape': (4,)\""
-if command -v python3 >/dev/null && python3 -c 'import numpy' 2>/dev/null; then
-    check npy-numpy-load python3 -c "
-import numpy as np
-a = np.load('arr_002.npy'); b = np.load('$T/out') if False else None
-assert a.dtype == np.complex128 and a.shape == (4,), a
-assert list(a.real) == [36, 37, 38, 39] and list(a.imag) == [-36, -37, -38, -39], a
-"
+# NumPy reads what pvdump wrote: a test dependency (.ci/deps installs
+# python3-numpy for the system's python3, PV_PYTHON names another), so a
+# machine without it fails here rather than skipping the round trip.
+py=${PV_PYTHON:-/usr/bin/python3}
+if ! "$py" -c 'import numpy' 2>/dev/null; then
+    fail npy-numpy-load "$py cannot import numpy: install python3-numpy (.ci/deps) or set PV_PYTHON"
 else
-    echo "# numpy not importable: npy checked by header bytes"
+    # pvgen's value at frame k, component c, sample i is 12 k + 4 c + i (imaginary part its
+    # negative): uy (c = 1) of frame 2 is 28..31; and each file equals pvdump's text of its frame
+    for k in 0 1 2; do pvdump select=component:uy frames=$k c.pv | awk '!/^#/ { print $2, $3 }' > uy$k.txt; done
+    check npy-numpy-load "$py" -c "
+import numpy as np
+for k in range(3):
+    a = np.load('arr_%03d.npy' % k)
+    assert a.dtype == np.complex128 and a.shape == (4,), a
+    want = [12 * k + 4 + i for i in range(4)]
+    assert list(a.real) == want and list(a.imag) == [-x for x in want], (k, a)
+    txt = np.loadtxt('uy%d.txt' % k)
+    assert (txt[:, 0] == a.real).all() and (txt[:, 1] == a.imag).all(), (k, txt, a)
+"
 fi
 
 # A reader that goes away ends the tool quietly; a full disk is an error.
@@ -107,7 +118,9 @@ pvcat big.pv big.pv 2>epipe.err | head -c 10 > /dev/null
 st=${PIPESTATUS[0]}
 { [ "$st" -eq 0 ] || [ "$st" -eq 141 ]; } && [ ! -s epipe.err ] && pass epipe-cat-quiet ||
     fail epipe-cat-quiet "status $st, stderr: $(head -c 200 epipe.err)"
-if [ -w /dev/full ]; then
+if [ ! -w /dev/full ]; then
+    fail full-dump "no writable /dev/full: the full-disk checks need it"
+else
     run sh -c 'pvdump big.pv > /dev/full'
     expect full-dump 1 "pvdump: write error on <stdout>: No space left on device"
     run sh -c 'pvgen n1=10 > /dev/full'

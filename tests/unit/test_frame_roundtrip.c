@@ -153,6 +153,7 @@ static void write_errors(void)
     pv_err err = {0, ""};
     pv_frame_init(&f, PV_KIND_TABLE, PV_F64, 100000, &err);
     FILE *full = fopen("/dev/full", "wb");
+    CHECK("write/enospc-device", full != NULL, "cannot open /dev/full: the full-disk check needs it");
     if (full) {
         pv_writer *w = pv_writer_new(full, "/dev/full", 0);
         int rc = pv_write(w, &f, &err);
