@@ -87,6 +87,52 @@ size_t pv_number_span(const char *s)
     return i;
 }
 
+int pv_decimal_read(const char *s, double *out, size_t *len)
+{
+    size_t n = pv_number_span(s);
+    *len = n;
+    if (n == 0)
+        return PV_DEC_NONE;
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (end != s + n) /* strtod read another syntax: 0x98, 0x1p4 */
+        return PV_DEC_NONE;
+    if (errno == ERANGE || !isfinite(v))
+        return PV_DEC_RANGE;
+    *out = v;
+    return PV_DEC_OK;
+}
+
+int pv_parse_decimal(const char *s, double *out)
+{
+    size_t n;
+    double v;
+    int rc = pv_decimal_read(s, &v, &n);
+    if (rc == PV_DEC_OK && s[n] != '\0')
+        return PV_DEC_NONE;
+    if (rc == PV_DEC_OK)
+        *out = v;
+    return rc;
+}
+
+int pv_parse_integer(const char *s, long *out)
+{
+    size_t i = s[0] == '+' || s[0] == '-';
+    if (!isdigit((unsigned char)s[i]))
+        return -1;
+    while (isdigit((unsigned char)s[i]))
+        i++;
+    if (s[i] != '\0')
+        return -1;
+    errno = 0;
+    long v = strtol(s, NULL, 10);
+    if (errno == ERANGE)
+        return -1;
+    *out = v;
+    return 0;
+}
+
 int pv_parse_quantity(const char *text, pv_unit u, double *out, pv_err *err)
 {
     if ((size_t)u >= NDIMS)
@@ -101,9 +147,12 @@ int pv_parse_quantity(const char *text, pv_unit u, double *out, pv_err *err)
         return pv_fail(err, PV_ERR_USAGE, "'%s' is too long for a number", text);
     memcpy(num, text, n);
     num[n] = '\0';
-    errno = 0;
-    double v = strtod(num, NULL);
-    if (errno == ERANGE || !isfinite(v))
+    double v;
+    size_t read;
+    int dec = pv_decimal_read(text, &v, &read);
+    if (dec == PV_DEC_NONE)
+        return pv_fail(err, PV_ERR_USAGE, "'%s' is not a decimal number (no hex, inf or nan)", text);
+    if (dec == PV_DEC_RANGE)
         return pv_fail(err, PV_ERR_USAGE, "'%s' is out of the range of a double", num);
 
     const char *suffix = text + n;

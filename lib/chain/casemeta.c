@@ -2,6 +2,7 @@
 #include "chainkeys.h"
 #include "limits.h"
 #include "mixed.h"
+#include "units.h"
 
 #include <errno.h>
 #include <math.h>
@@ -90,10 +91,10 @@ int pv_meta_get_list(const pv_meta *m, const char *key, double **v, size_t *n, p
     if (!out) return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
     const char *c = s;
     while (*c) {
-        char *end;
-        errno = 0;
-        double x = strtod(c, &end);
-        if (end == c || errno || !isfinite(x) || (*end && *end != ',')) {
+        size_t len;
+        double x;
+        const char *end = c;
+        if (pv_decimal_read(c, &x, &len) != PV_DEC_OK || (end = c + len, *end && *end != ',')) {
             free(out);
             *n = 0;
             return pv_fail(err, PV_ERR_FORMAT, "bad number in metadata '%s=%s'", key, s);

@@ -245,16 +245,7 @@ static int check_range(const pv_param *p, const char *text, double v, pv_err *er
                    range, *unit ? " " : "", unit);
 }
 
-static int parse_long(const char *s, long *out)
-{
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end || errno == ERANGE || isspace((unsigned char)*s))
-        return -1;
-    *out = v;
-    return 0;
-}
+static int parse_long(const char *s, long *out) { return pv_parse_integer(s, out); }
 
 static int parse_bool(const char *s, int *out)
 {

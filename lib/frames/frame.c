@@ -2,6 +2,7 @@
  * history lines. The wire format lives in frame_io.c. */
 #include "frame.h"
 #include "frame_priv.h"
+#include "units.h"
 
 #include <errno.h>
 #include <math.h>
@@ -277,10 +278,9 @@ static int parse_coords(const char *s, size_t n, double **out)
         return -1;
     const char *p = s;
     for (size_t j = 0; j < n; j++) {
-        char *end;
-        errno = 0;
-        v[j] = strtod(p, &end);
-        if (end == p || errno == ERANGE || !isfinite(v[j]) || (*end != ',' && *end != '\0')) {
+        size_t len;
+        const char *end = p;
+        if (pv_decimal_read(p, &v[j], &len) != PV_DEC_OK || (end = p + len, *end != ',' && *end != '\0')) {
             free(v);
             return -1;
         }

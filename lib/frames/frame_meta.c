@@ -2,6 +2,7 @@
  * that whatever is in a pv_meta can always be written and read back. */
 #include "frame.h"
 #include "frame_priv.h"
+#include "units.h"
 
 #include <errno.h>
 #include <math.h>
@@ -175,10 +176,8 @@ int pv_meta_get_double(const pv_meta *m, const char *key, double *out)
     const char *s = pv_meta_get(m, key);
     if (!s || !*s)
         return -1;
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (*end || errno == ERANGE || !isfinite(v))
+    double v;
+    if (pv_parse_decimal(s, &v) != PV_DEC_OK)
         return -1;
     *out = v;
     return 0;
@@ -189,10 +188,8 @@ int pv_meta_get_long(const pv_meta *m, const char *key, long *out)
     const char *s = pv_meta_get(m, key);
     if (!s || !*s)
         return -1;
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (*end || errno == ERANGE)
+    long v;
+    if (pv_parse_integer(s, &v) != 0)
         return -1;
     *out = v;
     return 0;

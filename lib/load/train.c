@@ -147,13 +147,7 @@ static int split(char *s, char **words, int max)
     return n;
 }
 
-static int is_bare_number(const char *s, double *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtod(s, &end);
-    return end != s && *end == '\0' && errno == 0 && isfinite(*v) && !isalpha((unsigned char)s[0]);
-}
+static int is_bare_number(const char *s, double *v) { return pv_parse_decimal(s, v) == PV_DEC_OK; }
 
 static int parse_load(const where *w, const char *text, double unit, double *out)
 {
@@ -170,7 +164,7 @@ static int parse_load(const where *w, const char *text, double unit, double *out
     }
     pv_err e = {0};
     if (pv_parse_quantity(text, PV_U_FORCE, out, &e) != 0)
-        return bad(w, "bad axle load '%s' (a force such as 152kN)", text);
+        return bad(w, "bad axle load '%s' (a force such as 152kN): %s", text, e.msg);
     return 0;
 }
 

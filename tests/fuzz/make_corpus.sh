@@ -58,6 +58,13 @@ printf 'par=@\0n=1\0n=2\n' > "$a/bad_par_nul"
 printf 'par=@\0x.pv\n' > "$a/bad_par_file_word"
 printf 'par=@\0speed=1\nspeed=fast\n' > "$a/bad_par_value"
 printf 'par=no-such-par-file' > "$a/bad_par_missing"
+# numbers are plain decimals (pv_decimal_read): no hex float, inf, nan(...), trailing junk
+printf 'z=0x1p4' > "$a/bad_hex_float"
+printf 'z=inf' > "$a/bad_inf"
+printf 'z=nan(1)' > "$a/bad_nan_payload"
+printf 'z=1.5.2' > "$a/bad_trailing_junk"
+printf 'ys=1,0x2' > "$a/bad_list_hex"
+printf 'n=0x10' > "$a/bad_int_hex"
 
 # ---- train: train files ----
 t=$c/train
@@ -81,6 +88,12 @@ printf '0 1kN\n2MPa 1kN\n' > "$t/bad_position_unit"
 printf 'name\n0 1kN\n' > "$t/bad_name_empty"
 printf '0 1 kN extra\n' > "$t/bad_too_many_words"
 printf '0 1kN\n2 nan\n' > "$t/bad_nan_load"
+printf 'units kN\n0 0x98\n' > "$t/bad_hex_load"
+printf 'units kN\n0 0x1p4\n' > "$t/bad_hex_float_load"
+printf 'units kN\n0 inf\n' > "$t/bad_inf_load"
+printf 'units kN\n0 nan(1)\n' > "$t/bad_nan_payload_load"
+printf '0 150kN\n2.5x 150kN\n' > "$t/bad_position_junk"
+printf '0 150kN\n0x2 150kN\n' > "$t/bad_position_hex"
 
 # ---- meta: metadata text of one frame ----
 m=$c/meta
@@ -110,6 +123,8 @@ printf 'n1=3\nfuzz.count=2\n' > "$m/bad_count_mismatch"
 printf 'n1=1\nlabel1=%s\n' "$(printf 'x%.0s' $(seq 70))" > "$m/bad_label_too_long"
 printf 'n1=3\ncoords1=1,2\n' > "$m/bad_coords_count"
 printf 'n1=-1\nreceivers.y=1,x\n' > "$m/bad_size_and_list"
+printf 'n1=2\ncoords1=0x1,2\nreceivers.y=0x10\n' > "$m/bad_hex_numbers"
+printf 'n1=2\ncoords1=1,inf\nreceivers.y=1,nan(2)\n' > "$m/bad_inf_nan_numbers"
 
 # ---- select: select= line, frames= line, then the frame's metadata ----
 s=$c/select
@@ -163,6 +178,9 @@ printf 'halfspace nu=0.5\n' > "$s/bad_nu"
 printf 'halfspace\nlayer thickness=1\n' > "$s/bad_after_halfspace"
 printf 'layer thickness=1 mu=-3MPa\nhalfspace\n' > "$s/bad_negative_mu"
 printf 'layer thickness=1e5\nhalfspace\n' > "$s/bad_too_thick"
+printf 'halfspace mu=0x10MPa\n' > "$s/bad_hex_mu"
+printf 'halfspace rho=inf\n' > "$s/bad_inf_rho"
+printf 'layer thickness=1.5.0\nhalfspace\n' > "$s/bad_trailing_junk"
 : > "$s/bad_empty"
 
 # ---- timetable: timetable files (docs/ASSESSMENT.md) ----
@@ -177,6 +195,8 @@ printf 'passage train=a speed=30 day=1 night=1 history=a.pv\npassage train=a spe
 printf 'passage train=a speed=30 day=0 night=0 history=a.pv\n' > "$t/bad_no_passages"
 printf 'passage train=a speed=30 day=1 night=1 history=a.pv colour=red\n' > "$t/bad_unknown_key"
 printf 'train=a\n' > "$t/bad_line_word"
+printf 'passage train=a speed=30 day=0x10 night=1 history=a.pv\n' > "$t/bad_hex_count"
+printf 'passage train=a speed=inf day=1 night=1 history=a.pv\n' > "$t/bad_inf_speed"
 : > "$t/bad_empty"
 
 # ---- roughness: band files (docs/ROUGHNESS.md) ----
@@ -189,6 +209,8 @@ printf '1m 10\n40cm 8\n' > "$g/bad_gap"
 printf '1m 10\n1.01m 9\n' > "$g/bad_same_band"
 printf '1m 200\n' > "$g/bad_level"
 printf '0 3\n' > "$g/bad_wavelength"
+printf '1m 0x10\n' > "$g/bad_hex_level"
+printf '1m 10\n80cm nan(1)\n' > "$g/bad_nan_level"
 : > "$g/bad_empty"
 
 for h in frame args train meta select set site timetable roughness; do

@@ -120,7 +120,7 @@ static void units(void)
     bad("units/inf", "is not a number", "speed=inf", NULL);
     bad("units/infinity", "is not a number", "speed=-Infinity", NULL);
     bad("units/overflow", "out of the range of a double", "speed=1e999", NULL);
-    bad("units/hex", "E=0x10: unknown unit 'x10'", "E=0x10", NULL);
+    bad("units/hex", "E=0x10: '0x10' is not a decimal number", "E=0x10", NULL);
     bad("units/trailing-garbage", "trailing", "speed=5.0.1", NULL);
     bad("units/empty", "speed=: empty value", "speed=", NULL);
     bad("units/range", "speed=400 is outside the range [0, 300] m/s", "speed=400", NULL);
