@@ -17,22 +17,23 @@
 #include "resolution.h"
 #include "tool.h"
 
+/* The soil's ranges are the one table of every soil (soil.h), which site files use too. */
 static const pv_param params[] = {
     {"soil", PV_P_STRING, "paper", PV_U_NONE, 1, 0, NULL,
      "soil preset (paper, paper-lowperm, paper-elastic, paper-fluidless, notes), layered site preset "
      "(site-paper, crust, mezher2016, ledsgard) or site file (docs/SITES.md)"},
-    {"mu", PV_P_DOUBLE, "", PV_U_STRESS, 1e-3, 1e13, NULL, "shear modulus of the skeleton (preset)"},
-    {"nu", PV_P_DOUBLE, "", PV_U_NONE, -0.999, 0.4999, NULL, "drained Poisson's ratio (preset)"},
-    {"rho", PV_P_DOUBLE, "", PV_U_DENSITY, 1e-6, 1e5, NULL, "soil density, read as rho_reading says (preset)"},
+    {"mu", PV_P_DOUBLE, "", PV_U_STRESS, PV_SOIL_MU_MIN, PV_SOIL_MU_MAX, NULL, "shear modulus of the skeleton (preset)"},
+    {"nu", PV_P_DOUBLE, "", PV_U_NONE, PV_SOIL_NU_MIN, PV_SOIL_NU_MAX, NULL, "drained Poisson's ratio (preset)"},
+    {"rho", PV_P_DOUBLE, "", PV_U_DENSITY, PV_SOIL_RHO_MIN, PV_SOIL_RHO_MAX, NULL, "soil density, read as rho_reading says (preset)"},
     {"rho_reading", PV_P_CHOICE, "whole", PV_U_NONE, 1, 0, "whole|grains",
      "rho is the saturated soil's (whole) or the grains' (then rho = n rho_f + (1-n) rho)"},
     {"porosity", PV_P_DOUBLE, "0.4", PV_U_NONE, 1e-6, 0.999999, NULL, "porosity n (rho_reading=grains)"},
-    {"rho_f", PV_P_DOUBLE, "", PV_U_DENSITY, 1e-12, 1e5, NULL, "pore-fluid density (preset)"},
-    {"m1", PV_P_DOUBLE, "", PV_U_DENSITY, 1e-12, 1e6, NULL, "density-like parameter m1 (preset)"},
-    {"alpha", PV_P_DOUBLE, "", PV_U_NONE, 1e-12, 1, NULL, "Biot coefficient (preset)"},
-    {"biotM", PV_P_DOUBLE, "", PV_U_STRESS, 1e-12, 1e13, NULL, "Biot modulus M (preset)"},
-    {"b", PV_P_DOUBLE, "", PV_U_VISCOUS, 0, 1e20, NULL, "b = eta / k, N s/m^4 (preset)"},
-    {"delta", PV_P_DOUBLE, "", PV_U_NONE, 0, 0.4999, NULL, "hysteretic damping ratio (preset)"},
+    {"rho_f", PV_P_DOUBLE, "", PV_U_DENSITY, PV_SOIL_RHO_F_MIN, PV_SOIL_RHO_F_MAX, NULL, "pore-fluid density (preset)"},
+    {"m1", PV_P_DOUBLE, "", PV_U_DENSITY, PV_SOIL_M1_MIN, PV_SOIL_M1_MAX, NULL, "density-like parameter m1 (preset)"},
+    {"alpha", PV_P_DOUBLE, "", PV_U_NONE, PV_SOIL_ALPHA_MIN, PV_SOIL_ALPHA_MAX, NULL, "Biot coefficient (preset)"},
+    {"biotM", PV_P_DOUBLE, "", PV_U_STRESS, PV_SOIL_BIOTM_MIN, PV_SOIL_BIOTM_MAX, NULL, "Biot modulus M (preset)"},
+    {"b", PV_P_DOUBLE, "", PV_U_VISCOUS, PV_SOIL_B_MIN, PV_SOIL_B_MAX, NULL, "b = eta / k, N s/m^4 (preset)"},
+    {"delta", PV_P_DOUBLE, "", PV_U_NONE, PV_SOIL_DELTA_MIN, PV_SOIL_DELTA_MAX, NULL, "hysteretic damping ratio (preset)"},
     {"elastic", PV_P_BOOL, "", PV_U_NONE, 1, 0, NULL, "single-phase soil: ignore the fluid (preset)"},
     {"chi", PV_P_DOUBLE, "", PV_U_NONE, 0, 1e30, NULL,
      "leaky, mixed: the surface's conductance, m/(Pa s): outflow velocity per pore pressure (mixed: on "

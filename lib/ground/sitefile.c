@@ -106,8 +106,10 @@ static int set_key(pv_soil *m, double *thick, int is_layer, const char *key, con
     for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
         if (strcmp(key, keys[i].key)) continue;
         double v;
-        if (pv_parse_quantity(val, keys[i].unit, &v, err)) return -1;
-        if (!isfinite(v)) return pv_fail(err, PV_ERR_USAGE, "%s=%s is not a finite number", key, val);
+        pv_err e = {0};
+        if (pv_parse_quantity(val, keys[i].unit, &v, &e))
+            return pv_fail(err, PV_ERR_USAGE, "%s=%s: %s", key, val, e.msg);
+        if (i > 0 && pv_soil_range_check(key, val, v, err)) return -1; /* the command line's ranges */
         switch (i) {
         case 0:
             if (!is_layer) return pv_fail(err, PV_ERR_USAGE, "the half-space has no thickness");

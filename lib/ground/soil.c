@@ -1,6 +1,62 @@
 #include "soil.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "units.h"
+
+static const pv_soil_range ranges[] = {
+    {"mu", PV_U_STRESS, PV_SOIL_MU_MIN, PV_SOIL_MU_MAX, 0},
+    {"nu", PV_U_NONE, PV_SOIL_NU_MIN, PV_SOIL_NU_MAX, 0},
+    {"rho", PV_U_DENSITY, PV_SOIL_RHO_MIN, PV_SOIL_RHO_MAX, 0},
+    {"rho_f", PV_U_DENSITY, PV_SOIL_RHO_F_MIN, PV_SOIL_RHO_F_MAX, 1},
+    {"m1", PV_U_DENSITY, PV_SOIL_M1_MIN, PV_SOIL_M1_MAX, 1},
+    {"alpha", PV_U_NONE, PV_SOIL_ALPHA_MIN, PV_SOIL_ALPHA_MAX, 1},
+    {"biotM", PV_U_STRESS, PV_SOIL_BIOTM_MIN, PV_SOIL_BIOTM_MAX, 1},
+    {"b", PV_U_VISCOUS, PV_SOIL_B_MIN, PV_SOIL_B_MAX, 1},
+    {"delta", PV_U_NONE, PV_SOIL_DELTA_MIN, PV_SOIL_DELTA_MAX, 0},
+};
+
+const pv_soil_range *pv_soil_range_of(const char *key)
+{
+    for (size_t i = 0; i < sizeof ranges / sizeof ranges[0]; i++)
+        if (strcmp(key, ranges[i].key) == 0) return &ranges[i];
+    return NULL;
+}
+
+int pv_soil_range_check(const char *key, const char *text, double v, pv_err *err)
+{
+    const pv_soil_range *r = pv_soil_range_of(key);
+    if (!r) return pv_fail(err, PV_ERR_USAGE, "internal error: '%s' is not a soil parameter", key);
+    if (v >= r->min && v <= r->max) return 0;
+    const char *unit = pv_unit_si((pv_unit)r->unit), *sp = *unit ? " " : "";
+    char shown[96];
+    if (text) snprintf(shown, sizeof shown, "%s (%g%s%s)", text, v, sp, unit);
+    else snprintf(shown, sizeof shown, "%g%s%s", v, sp, unit);
+    return pv_fail(err, PV_ERR_USAGE, "%s=%s is outside the range [%g, %g]%s%s", key, shown, r->min, r->max,
+                   sp, unit);
+}
+
+/* The stored parameters of s against the table (nu is checked where it is
+ * given: lambda from it moves it by round-off). */
+static int soil_in_ranges(const pv_soil *s, pv_err *err)
+{
+    const struct {
+        const char *key;
+        double v;
+    } v[] = {{"mu", s->mu}, {"rho", s->rho}, {"delta", s->delta}, {"rho_f", s->rho_f},
+             {"m1", s->m},  {"alpha", s->alpha}, {"biotM", s->M}, {"b", s->b}};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
+        if (s->elastic && pv_soil_range_of(v[i].key)->fluid) break; /* the fluid's come last */
+        if (pv_soil_range_check(v[i].key, NULL, v[i].v, err)) {
+            char msg[sizeof err->msg];
+            snprintf(msg, sizeof msg, "%s", err->msg);
+            return pv_fail(err, PV_ERR_USAGE, "soil parameter %s", msg);
+        }
+    }
+    return 0;
+}
 
 int pv_soil_check(const pv_soil *s, pv_err *err)
 {
@@ -20,7 +76,7 @@ int pv_soil_check(const pv_soil *s, pv_err *err)
         return pv_fail(err, PV_ERR_USAGE, "soil damping delta=%g must be in [0, 0.5)", s->delta);
     if (!(s->chi >= 0 && isfinite(s->chi)))
         return pv_fail(err, PV_ERR_USAGE, "surface conductance chi=%g must be a finite number >= 0", s->chi);
-    if (s->elastic) return 0;
+    if (s->elastic) return soil_in_ranges(s, err);
     if (!(s->rho_f > 0)) return pv_fail(err, PV_ERR_USAGE, "fluid density rho_f=%g must be > 0", s->rho_f);
     if (!(s->m > 0)) return pv_fail(err, PV_ERR_USAGE, "density-like parameter m=%g must be > 0", s->m);
     if (!(s->alpha > 0 && s->alpha <= 1))
@@ -34,7 +90,7 @@ int pv_soil_check(const pv_soil *s, pv_err *err)
     if (!(s->rho * s->m > s->rho_f * s->rho_f))
         return pv_fail(err, PV_ERR_USAGE, "rho * m = %g must exceed rho_f^2 = %g", s->rho * s->m,
                        s->rho_f * s->rho_f);
-    return 0;
+    return soil_in_ranges(s, err);
 }
 
 double pv_soil_cs(const pv_soil *s) { return sqrt(s->mu / s->rho); }

@@ -22,7 +22,45 @@ typedef struct {
     int elastic;   /* 1: single-phase medium, fluid parameters ignored */
 } pv_soil;
 
-/* Checks ranges and consistency; message names the parameter. */
+/* The range of each soil parameter, in SI, as a user sets it: one table
+ * for pvkernel's command line (its parameter table uses these bounds), site
+ * files (each key=value as it is read, the refusal naming FILE:LINE and the
+ * key) and every medium that pv_soil_check sees (presets, the media of a
+ * site, a stream's case). Beyond them the wave numbers overflow or the
+ * kernel's systems lose every digit: mu = 1e300 gave a NaN payload. */
+#define PV_SOIL_MU_MIN 1e-3
+#define PV_SOIL_MU_MAX 1e13
+#define PV_SOIL_NU_MIN -0.999
+#define PV_SOIL_NU_MAX 0.4999
+#define PV_SOIL_RHO_MIN 1e-6
+#define PV_SOIL_RHO_MAX 1e5
+#define PV_SOIL_RHO_F_MIN 1e-12
+#define PV_SOIL_RHO_F_MAX 1e5
+#define PV_SOIL_M1_MIN 1e-12
+#define PV_SOIL_M1_MAX 1e6
+#define PV_SOIL_ALPHA_MIN 1e-12
+#define PV_SOIL_ALPHA_MAX 1.0
+#define PV_SOIL_BIOTM_MIN 1e-12
+#define PV_SOIL_BIOTM_MAX 1e13
+#define PV_SOIL_B_MIN 0.0
+#define PV_SOIL_B_MAX 1e20
+#define PV_SOIL_DELTA_MIN 0.0
+#define PV_SOIL_DELTA_MAX 0.4999
+
+typedef struct {
+    const char *key; /* as pvkernel and site files spell it: mu, nu, rho, rho_f, m1, alpha, biotM, b, delta */
+    int unit;        /* a pv_unit */
+    double min, max; /* inclusive, SI */
+    int fluid;       /* 1: a saturated medium's only (ignored when elastic) */
+} pv_soil_range;
+
+/* The table's row of key; NULL if key is not a soil parameter. */
+const pv_soil_range *pv_soil_range_of(const char *key);
+/* v (SI; text: as written, or NULL) against key's range: 0, or a usage
+ * error "key=text (v unit) is outside the range [min, max] unit". */
+int pv_soil_range_check(const char *key, const char *text, double v, pv_err *err);
+
+/* Checks ranges (the table above) and consistency; message names the parameter. */
 int pv_soil_check(const pv_soil *s, pv_err *err);
 
 /* Low-frequency wave speeds (undamped): S = sqrt(mu/rho), undrained P =

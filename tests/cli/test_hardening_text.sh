@@ -38,3 +38,24 @@ printf 'speed=0x10\n' > a.par
 refuse par-hex 2 "speed=0x10" pvkernel par=a.par
 refuse cli-hex-float 2 "not a decimal number" pvkernel speed=0x1p4
 refuse cli-int-hex 2 "nq=0x10: not an integer" pvkernel nq=0x10
+
+# ---- 2. One range table for the soil: the command line, site files, presets and streams.
+# Each key just beyond its range: pvkernel's command line and a site file (through
+# pvkernel and pvdisp) refuse it with the same range text, the file's refusal naming
+# FILE:LINE and the key; a value inside is taken by all three.
+for kv in mu=1e300:1e13 rho=1e300:1e5 b=1e30:1e20 biotM=1e300:1e13 m1=1e300:1e6 rho_f=1e6:1e5 \
+          alpha=1.5:1 delta=0.6:0.4999 nu=0.49995:0.4999 mu=1e-4:1e13; do
+    v=${kv%%:*} max=${kv#*:}; key=${v%%=*}
+    refuse "cli-$v" 2 "$v" pvkernel nq=8 "$v"
+    bound=$(sed -n 's/.*is outside the range \(\[[^]]*\]\).*/\1/p' "$T/err")
+    printf '# a site\nlayer thickness=1 soil=paper %s\nhalfspace\n' "$v" > r.site
+    refuse "site-kernel-$v" 2 "r.site:2: $v" pvkernel soil=r.site nq=8
+    check "site-same-range-$v" has "$T/err" "is outside the range $bound"
+    refuse "site-disp-$v" 2 "r.site:2: $v" pvdisp soil=r.site nf=2
+done
+printf 'layer thickness=1 soil=paper mu=1e13 rho=1e5 b=1e20 biotM=1e13 m1=1e6 alpha=1 delta=0.4999\nhalfspace\n' > edge.site
+run pvdisp soil=edge.site nf=2 nk=200
+expect site-range-edges-taken 0
+# A stream's case is a soil too: set by hand beyond the table, the next tool refuses it.
+pvcat set=soil.mu=1e300 k.pv > mu.pv
+STREAMING=1 refuse stream-soil-mu 2 "mu=1e+300 Pa is outside the range" pvcouple mu.pv
