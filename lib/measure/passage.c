@@ -15,39 +15,56 @@ static double max_of(const double *x, size_t n)
     return mx;
 }
 
-static double takt_share(double kbfti) { return kbfti > PV_TAKT_FLOOR ? PV_TAKT * kbfti * kbfti : 0; }
+/* A cycle's share of the sum: 30 s KB_FTi^2, a KB_FTi at or below the floor
+ * counted as 0 (and a NaN passed on, never dropped). */
+static double takt_share(double kbfti)
+{
+    return isnan(kbfti) ? NAN : kbfti > PV_TAKT_FLOOR ? PV_TAKT * kbfti * kbfti : 0;
+}
+
+static int loud(double x) { return !(x <= PV_TAKT_FLOOR); } /* NaN is loud: it must show */
+
+/* Where the passage is in the record: from its first loud sample to its
+ * last, as a measurement that starts before the train and ends after it
+ * sees it (pvifft's window holds the passage and its quiet ends; its
+ * error.window says when it does not); *span = 0 when nothing is loud. */
+static void passage_extent(const double *kbf, size_t n, size_t *start, size_t *span)
+{
+    size_t first = 0, last = n;
+    while (first < n && !loud(kbf[first]))
+        first++;
+    while (last > first && !loud(kbf[last - 1]))
+        last--;
+    *start = first;
+    *span = last - first;
+}
 
 double pv_taktmax_sum(const double *kbf, size_t n, double dt, size_t *ncycles)
 {
     size_t m = (size_t)llround(PV_TAKT / dt);
     if (m < 1)
         m = 1;
-    if (n <= m) { /* the passage fits in one cycle */
-        if (ncycles)
-            *ncycles = 1;
-        return takt_share(max_of(kbf, n));
-    }
-    /* a measurement's cycles fall where the clock puts them: take the
-     * placement (1 s steps) that gives the largest sum, the conservative one */
-    size_t step = (size_t)llround(1.0 / dt), best_cycles = 0;
-    if (step < 1)
-        step = 1;
-    double best = -1;
-    for (size_t phase = 0; phase < m; phase += step) {
-        double sum = 0;
-        size_t cycles = 0;
-        for (size_t lo = 0, hi = phase ? phase : m; lo < n; lo = hi, hi += m) {
-            sum += takt_share(max_of(kbf + lo, (hi < n ? hi : n) - lo));
-            cycles++;
+    /* DIN 4150-2's cycles follow the passage, not the record (docs/ASSESSMENT.md,
+     * "The 30 s cycles"): the first starts where the passage starts, whole 30 s
+     * cycles follow to its end. Quiet samples never change a cycle's share, so
+     * neither the record's length nor where pvifft put the passage in it does. */
+    size_t start, span, cycles = 0;
+    passage_extent(kbf, n, &start, &span);
+    double sum = 0;
+    for (size_t lo = 0; lo < span; lo += m) {
+        size_t hi = lo + m < span ? lo + m : span;
+        double mx = 0;
+        for (size_t j = lo; j < hi; j++) {
+            double x = kbf[start + j];
+            if (x > mx || isnan(x))
+                mx = x;
         }
-        if (sum > best) {
-            best = sum;
-            best_cycles = cycles;
-        }
+        sum += takt_share(mx);
+        cycles++;
     }
     if (ncycles)
-        *ncycles = best_cycles;
-    return best;
+        *ncycles = cycles ? cycles : 1; /* a passage below the floor: one cycle of 0 */
+    return sum;
 }
 
 double pv_vdv(const double *aw, size_t n, double dt)

@@ -5,9 +5,11 @@
  *            band limitation, tau = 0.125 s, / 1 mm/s);
  *   kbft2    DIN 4150-2's Taktmaximal method: 30 s x sum over the passage's
  *            30 s cycles of KB_FTi^2 (KB_FTi <= 0.1 counted as 0), in s: the
- *            passage's share of T_e KB_FTm^2; the cycles are placed where
- *            the sum is largest (1 s steps);
- *   ncycles  the cycles that sum spans;
+ *            passage's share of T_e KB_FTm^2; the cycles follow the passage
+ *            (the first starts where KB_F(t) first exceeds 0.1, whole cycles
+ *            follow to where it last does), so a passage shorter than 30 s
+ *            is one cycle whatever the record's length (Annex D);
+ *   ncycles  the cycles that sum spans (1 when KB_F never exceeds 0.1);
  *   veffmax  SBR Richtlijn B: max of the same KB-weighted running rms, m/s;
  *   vwmax    NS 8176: max of the W_v-weighted running rms, tau = 1 s, m/s;
  *   vdv      BS 6472-1: (int a_w^4 dt)^(1/4), W_b (vertical) or W_d

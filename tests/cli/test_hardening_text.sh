@@ -59,3 +59,37 @@ expect site-range-edges-taken 0
 # A stream's case is a soil too: set by hand beyond the table, the next tool refuses it.
 pvcat set=soil.mu=1e300 k.pv > mu.pv
 STREAMING=1 refuse stream-soil-mu 2 "mu=1e+300 Pa is outside the range" pvcouple mu.pv
+
+# ---- 3. DIN 4150-2's cycles follow the passage, not the record. The same
+# ICE 3 passage (70 km/h, 2.8 s of KB_F above 0.1) in records of 20, 30, 31,
+# 64 and 100 s (pvkernel window=): one cycle, and KB_FT2, KB_FTm and a
+# timetable's KB_FTr the same to 1e-4 (the records differ in their q grids
+# only). Placing cycles where the sum is largest split it at 31 s (KB_FT2
+# 1685 -> 3371) and spread KB_FTm over the record's cycles (7.50 -> 5.30).
+for w in 20 30 31 64 100; do
+    pvkernel speed=70km/h modes=4 window=$w tol=1e-2 y=0 2>/dev/null | pvcouple | pvload train=ice3 |
+        pvifft components=vz 2>/dev/null > h$w.pv
+    pvstat measure=passage format=text h$w.pv > p$w.txt
+    printf 'passage train=ice3 speed=70km/h day=40 night=4 history=h%s.pv\n' "$w" > tt$w.txt
+    pvassess timetable=tt$w.txt receiver=y0:z0 > a$w.txt
+done
+sel='$1 == "vz" && $2 == "y0:z0" && $5 == "permeable"'
+ft2=$(field p30.txt "$sel" 8) ftm=$(field p30.txt "$sel" 10)
+ftr=$(field a30.txt '$1 == "KB_FTr" && $2 == "day"' 5)
+for w in 20 31 64 100; do
+    check "takt-one-cycle-${w}s" [ "$(field p$w.txt "$sel" 9)" = 1 ]
+    check "takt-kbft2-${w}s" near "$(field p$w.txt "$sel" 8)" "$ft2" "$(calc 'x * 1e-4' x="$ft2")"
+    check "takt-kbftm-${w}s" near "$(field p$w.txt "$sel" 10)" "$ftm" "$(calc 'x * 1e-4' x="$ftm")"
+    check "takt-kbftr-${w}s" near "$(field a$w.txt '$1 == "KB_FTr" && $2 == "day"' 5)" "$ftr" "$(calc 'x * 1e-3' x="$ftr")"
+done
+# a passage longer than a cycle: three ICE 3 sets coupled, 600 m at 70 km/h, about
+# 31 s above 0.1, two cycles in every record that holds it
+{ echo "name three ice3"; echo "units kN"; pvload train=ice3 print=y | awk '!/^#/ && NF == 2 && $1 ~ /^[0-9.]+$/ { p[n] = $1; l[n++] = $2 }
+    END { for (k = 0; k < 3; k++) for (i = 0; i < n; i++) printf "%.4f %s\n", p[i] + (p[n - 1] + 7) * k, l[i] }'; } > ten.train
+for w in 64 100; do
+    pvkernel speed=70km/h modes=4 window=$w tol=1e-2 y=0 2>/dev/null | pvcouple | pvload train=ten.train |
+        pvifft components=vz 2>/dev/null | pvstat measure=passage format=text > q$w.txt
+done
+c64=$(field q64.txt "$sel" 9) c100=$(field q100.txt "$sel" 9)
+check takt-long-train-cycles sh -c '[ "$1" -ge 2 ] && [ "$1" = "$2" ]' _ "$c64" "$c100"
+check takt-long-train-kbft2 near "$(field q100.txt "$sel" 8)" "$(field q64.txt "$sel" 8)" "$(calc 'x * 1e-3' x="$(field q64.txt "$sel" 8)")"
