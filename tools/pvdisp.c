@@ -1,13 +1,16 @@
 /* pvdisp: dispersion curves of the ground (a homogeneous soil or a layered
  * site): the surface waves' phase velocity and attenuation against
  * frequency, read from the peaks of the surface's vertical compliance
- * |u_z / t_z|(k) along real wave numbers, and the critical speed estimate
- * of Madshus & Kaynia: the smallest phase velocity of the fundamental mode.
- * docs/SITES.md ("Dispersion curves") says how and how well. */
+ * |u_z / t_z|(k) along real wave numbers, each peak named by the count of
+ * the modes slower than it on an elastic site (dispersion.h), and the
+ * critical speed estimate of Madshus & Kaynia: the first dip of the
+ * fundamental mode's phase velocity. docs/SITES.md ("Dispersion curves")
+ * says how and how well. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "dispersion.h"
 #include "layered.h"
 #include "sitefile.h"
 #include "tool.h"
@@ -42,9 +45,13 @@ static const pv_tool tool = {
         "For each frequency f scans real wave numbers k between 2 pi f / cmax and 2 pi f / cmin\n"
         "and finds the peaks of the surface compliance |u_z/t_z|: each peak is a surface-wave\n"
         "mode, its phase velocity c = 2 pi f / k (refined by a parabola through the peak) and\n"
-        "its attenuation the peak's half-power half-width in k (1/m). Mode 1 is the slowest\n"
-        "(the fundamental). The critical speed estimate is the smallest c of mode 1 over the\n"
-        "frequencies (Madshus & Kaynia). Text: one row per frequency, f, then c and\n"
+        "its attenuation the peak's half-power half-width in k (1/m). On a site of elastic\n"
+        "media the modes are numbered by counting the undamped site's modes slower than each\n"
+        "trial speed (Wittrick-Williams), so mode 1 is the fundamental even where the scan\n"
+        "misses it (nan, and a warning: a branch not followed); an undamped site's modes are\n"
+        "the count's roots. A saturated site's modes are its peaks from the slowest. The\n"
+        "critical speed estimate is the first dip of mode 1 over the frequencies (its first\n"
+        "local minimum, Madshus & Kaynia). Text: one row per frequency, f, then c and\n"
         "attenuation of each mode (nan where it is not found); the estimate in the header.",
     .example = "pvdisp soil=crust fmax=40 | gnuplot -e \"plot '-' u 1:2 w l\"",
     .params = params,
@@ -109,103 +116,237 @@ static int find_modes(const pv_hs_freq *hf, pv_hydraulic hyd, double k0, double 
     return n;
 }
 
+/* Embankment= as a dry surface layer over the whole width: where the track's own stiffness enters. */
+static void add_embankment(const pv_args *a, pv_site *site)
+{
+    int emb = pv_get_choice(a, "embankment");
+    if (!emb) return;
+    pv_err err = {0};
+    if (site->nl == PV_SITE_LAYERS_MAX)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "embankment= needs room for one more layer (at most %d)", PV_SITE_LAYERS_MAX);
+    memmove(site->h + 1, site->h, (size_t)site->nl * sizeof site->h[0]);
+    memmove(site->layer + 1, site->layer, (size_t)site->nl * sizeof site->layer[0]);
+    double mu = emb == 2 ? 54e6 : 5.4e6, nu = 0.3;
+    site->layer[0] = (pv_soil){.mu = mu, .lambda = 2 * mu * nu / (1 - 2 * nu), .rho = 1800, .delta = 0.03, .elastic = 1};
+    site->h[0] = pv_get_double(a, "d");
+    site->nl++;
+    if (pv_site_check(site, &err)) pv_tool_die(&tool, &err);
+}
+
+typedef struct {
+    pv_site site, undamped; /* the site, and it without damping (the count's) */
+    int countable, damped;  /* the modes are numbered by the count; some medium has delta > 0 */
+    char why[80];           /* why not countable */
+    double max_delta;
+    pv_hydraulic hyd;
+    double fmin, fmax, cmin, cmax;
+    int nf, nk, maxm, npeaks;
+    double *g, *kk, *res, *fs; /* scan buffers; res [f][c, att][mode]; fs the frequencies */
+    mode *ms;
+    size_t unfollowed;      /* (frequency, mode) pairs the count has and the scan missed */
+    double first_unfollowed; /* its first frequency */
+    int first_unfollowed_mode;
+} disp_run;
+
+static void setup(const pv_args *a, disp_run *r)
+{
+    pv_err err = {0};
+    memset(r, 0, sizeof *r);
+    if (pv_site_named(pv_get_string(a, "soil"), &r->site, &err) < 0) pv_tool_die(&tool, &err);
+    add_embankment(a, &r->site);
+    r->fmin = pv_get_double(a, "fmin");
+    r->fmax = pv_get_double(a, "fmax");
+    if (!(r->fmax >= r->fmin)) pv_tool_fail(&tool, PV_ERR_USAGE, "fmax=%g Hz is below fmin=%g Hz", r->fmax, r->fmin);
+    r->nf = (int)pv_get_int(a, "nf");
+    r->nk = (int)pv_get_int(a, "nk");
+    r->maxm = (int)pv_get_int(a, "modes");
+    r->cmin = pv_get_double(a, "cmin");
+    r->cmax = pv_get_double(a, "cmax");
+    if (r->cmin == 0) r->cmin = 0.5 * slowest_cs(&r->site, 0);
+    if (r->cmax == 0) r->cmax = slowest_cs(&r->site, 1);
+    if (!(r->cmax > r->cmin)) pv_tool_fail(&tool, PV_ERR_USAGE, "cmax=%g m/s must exceed cmin=%g m/s", r->cmax, r->cmin);
+    r->hyd = pv_get_choice(a, "hydraulic") ? PV_HYD_IMPERMEABLE : PV_HYD_PERMEABLE;
+    r->countable = pv_disp_countable(&r->site, r->why, sizeof r->why);
+    r->undamped = r->site;
+    for (int i = 0; i <= r->site.nl; i++) {
+        pv_soil *m = i < r->site.nl ? &r->undamped.layer[i] : &r->undamped.half;
+        r->max_delta = fmax(r->max_delta, m->delta);
+        m->delta = 0;
+    }
+    r->damped = r->max_delta > 0;
+    r->npeaks = r->countable ? 4 * r->maxm + 8 : r->maxm; /* every peak, to be named by the count */
+    r->g = pv_tool_alloc(&tool, (size_t)r->nk, sizeof *r->g);
+    r->kk = pv_tool_alloc(&tool, (size_t)r->nk, sizeof *r->kk);
+    r->res = pv_tool_alloc(&tool, (size_t)r->nf * 2 * r->maxm, sizeof *r->res);
+    r->fs = pv_tool_alloc(&tool, (size_t)r->nf, sizeof *r->fs);
+    r->ms = pv_tool_alloc(&tool, (size_t)r->npeaks, sizeof *r->ms);
+}
+
+/* Mode j's peak among the scan's: the one nearest the count's root cj, if it
+ * is nearer cj than the neighbouring roots and within the shift that the
+ * damping can give a peak (4 delta, at least 1e-3); -1 if none. */
+static int peak_of_root(const disp_run *r, double w, int n, const double *root, int j)
+{
+    int best = -1;
+    double tol = fmax(4 * r->max_delta, 1e-3), bestd = INFINITY;
+    for (int p = 0; p < n; p++) {
+        double c = w / r->ms[p].k, d = fabs(c / root[j] - 1);
+        int nearer = (j == 0 || isnan(root[j - 1]) || fabs(c - root[j]) < fabs(c - root[j - 1])) &&
+                     (j + 1 >= r->maxm || isnan(root[j + 1]) || fabs(c - root[j]) < fabs(c - root[j + 1]));
+        if (nearer && d < tol && d < bestd) bestd = d, best = p;
+    }
+    return best;
+}
+
+/* The modes at frequency f into c[], att[] (maxm each). */
+static void modes_at(disp_run *r, double f, double *c, double *att)
+{
+    pv_err err = {0};
+    double w = 2 * M_PI * f, root[64];
+    pv_hs_freq hf;
+    pv_layers_freq L;
+    if (pv_layers_freq_init(&L, &r->site, w, &hf, &err)) pv_tool_die(&tool, &err);
+    int n = find_modes(&hf, r->hyd, w / r->cmax, w / r->cmin, r->nk, r->npeaks, r->g, r->kk, r->ms);
+    for (int m = 0; m < r->maxm; m++) {
+        c[m] = att[m] = NAN;
+        if (!r->countable) {
+            if (m < n) c[m] = w / r->ms[m].k, att[m] = r->ms[m].att;
+            continue;
+        }
+        root[m] = pv_disp_mode_speed(&r->undamped, w, m + 1, r->cmin, r->cmax);
+    }
+    for (int m = 0; r->countable && m < r->maxm && !isnan(root[m]); m++) {
+        if (!r->damped) { /* undamped: the count's root itself, no attenuation */
+            c[m] = root[m], att[m] = 0;
+            continue;
+        }
+        int p = peak_of_root(r, w, n, root, m);
+        if (p >= 0) {
+            c[m] = w / r->ms[p].k, att[m] = r->ms[p].att;
+        } else if (r->unfollowed++ == 0) {
+            r->first_unfollowed = f;
+            r->first_unfollowed_mode = m + 1;
+        }
+    }
+}
+
+/* The critical speed estimate: the first dip of mode 1, its first local
+ * minimum in frequency order over the frequencies where it was found (at an
+ * end of the range when it falls or rises throughout). */
+static double first_dip(const disp_run *r, double *fcrit)
+{
+    int prev = -1;
+    *fcrit = NAN;
+    for (int i = 0; i < r->nf; i++) {
+        double c = r->res[(size_t)i * 2 * r->maxm];
+        if (isnan(c)) continue;
+        int next = i + 1;
+        while (next < r->nf && isnan(r->res[(size_t)next * 2 * r->maxm])) next++;
+        double cp = prev < 0 ? INFINITY : r->res[(size_t)prev * 2 * r->maxm];
+        double cn = next < r->nf ? r->res[(size_t)next * 2 * r->maxm] : INFINITY;
+        if (c < cp && c <= cn) {
+            *fcrit = r->fs[i];
+            return c;
+        }
+        prev = i;
+    }
+    return INFINITY;
+}
+
+static const char *identification(const disp_run *r, char *buf, size_t len)
+{
+    if (!r->countable)
+        snprintf(buf, len, "the peaks from the slowest (not counted: %s)", r->why);
+    else
+        snprintf(buf, len, "counted (the undamped site's modes slower than c, below the half-space's c_s = %.6g m/s)%s",
+                 pv_disp_c_limit(&r->site), r->damped ? ", each named peak nearest its root" : ", the count's roots");
+    return buf;
+}
+
+static void print_text(const pv_args *a, const disp_run *r, double ccrit, double fcrit)
+{
+    int emb = pv_get_choice(a, "embankment");
+    char idn[200];
+    printf("# pvdisp soil=%s%s%s: surface-wave modes from the peaks of |u_z/t_z|(k), %s surface\n",
+           pv_get_string(a, "soil"), emb ? " under embankment=" : "", emb ? pv_get_string(a, "embankment") : "",
+           r->hyd == PV_HYD_PERMEABLE ? "permeable" : "impermeable");
+    printf("# modes: %s\n", identification(r, idn, sizeof idn));
+    if (r->unfollowed)
+        printf("# not followed: %zu mode values without a peak near the count's root (first mode %d at %.4g Hz): nan\n",
+               r->unfollowed, r->first_unfollowed_mode, r->first_unfollowed);
+    if (isfinite(ccrit))
+        printf("# critical speed estimate: %.6g m/s = %.6g km/h (the first dip of mode 1's phase velocity, at %.4g Hz)\n",
+               ccrit, ccrit * 3.6, fcrit);
+    else
+        printf("# critical speed estimate: no mode found between %g and %g m/s\n", r->cmin, r->cmax);
+    printf("# f[Hz]");
+    for (int m = 1; m <= r->maxm; m++) printf(" c%d[m/s] att%d[1/m]", m, m);
+    printf("\n");
+    for (int i = 0; i < r->nf; i++) {
+        printf("%.6g", r->fs[i]);
+        for (int m = 0; m < r->maxm; m++)
+            printf(" %.8g %.6g", r->res[((size_t)i * 2 + 0) * r->maxm + m], r->res[((size_t)i * 2 + 1) * r->maxm + m]);
+        printf("\n");
+    }
+}
+
+static void write_frame(const disp_run *r, double ccrit)
+{
+    pv_err err = {0};
+    pv_frame fr;
+    int maxm = r->maxm;
+    if (pv_frame_init(&fr, PV_KIND_STAT, PV_F64, (uint64_t)r->nf * 2 * maxm, &err)) pv_tool_die(&tool, &err);
+    char **mn = pv_tool_alloc(&tool, (size_t)maxm, sizeof *mn), *buf = pv_tool_alloc(&tool, (size_t)maxm, 16), idn[200];
+    for (int m = 0; m < maxm; m++) {
+        mn[m] = buf + 16 * m;
+        snprintf(mn[m], 16, "mode%d", m + 1);
+    }
+    static const char *const qn[] = {"c", "attenuation"};
+    /* axis 1 fastest: mode, then quantity, then frequency */
+    if (pv_frame_set_axis_labels(&fr, 1, "mode", (size_t)maxm, (const char *const *)mn) ||
+        pv_frame_set_axis_labels(&fr, 2, "quantity", 2, qn) ||
+        pv_frame_set_axis_coords(&fr, 3, "frequency", (size_t)r->nf, r->fs, "Hz"))
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    memcpy(fr.data, r->res, (size_t)r->nf * 2 * maxm * sizeof *r->res);
+    pv_meta_set(&fr.meta, "disp.units", "c: m/s; attenuation: 1/m (half-power half-width in k)");
+    pv_meta_set(&fr.meta, "disp.critical_speed", "%.17g", isfinite(ccrit) ? ccrit : -1.0);
+    pv_meta_set(&fr.meta, "disp.modes", "%s", identification(r, idn, sizeof idn));
+    pv_meta_set(&fr.meta, "disp.unfollowed", "%zu", r->unfollowed);
+    pv_meta_set(&fr.meta, PV_META_NONFINITE, "nan: the mode was not found at that frequency");
+    pv_tool_history(&tool, &fr);
+    pv_writer *wr = pv_writer_new(stdout, "<stdout>", 0);
+    if (!wr || pv_write(wr, &fr, &err) || pv_writer_close(wr, &err)) pv_tool_die(&tool, &err);
+    pv_frame_free(&fr);
+    free(mn);
+    free(buf);
+}
+
 int main(int argc, char **argv)
 {
     pv_args *a = pv_tool_start(&tool, argc, argv);
-    pv_err err = {0};
-    pv_site site; /* a homogeneous soil is a site of no layers */
-    if (pv_site_named(pv_get_string(a, "soil"), &site, &err) < 0) pv_tool_die(&tool, &err);
-    int emb = pv_get_choice(a, "embankment");
-    if (emb) { /* a dry layer on top, as wide as the ground: where the track's own stiffness enters */
-        if (site.nl == PV_SITE_LAYERS_MAX)
-            pv_tool_fail(&tool, PV_ERR_USAGE, "embankment= needs room for one more layer (at most %d)",
-                         PV_SITE_LAYERS_MAX);
-        memmove(site.h + 1, site.h, (size_t)site.nl * sizeof site.h[0]);
-        memmove(site.layer + 1, site.layer, (size_t)site.nl * sizeof site.layer[0]);
-        double mu = emb == 2 ? 54e6 : 5.4e6, nu = 0.3;
-        site.layer[0] = (pv_soil){.mu = mu, .lambda = 2 * mu * nu / (1 - 2 * nu), .rho = 1800, .delta = 0.03,
-                                  .elastic = 1};
-        site.h[0] = pv_get_double(a, "d");
-        site.nl++;
-        if (pv_site_check(&site, &err)) pv_tool_die(&tool, &err);
-    }
-    double fmin = pv_get_double(a, "fmin"), fmax = pv_get_double(a, "fmax");
-    if (!(fmax >= fmin)) pv_tool_fail(&tool, PV_ERR_USAGE, "fmax=%g Hz is below fmin=%g Hz", fmax, fmin);
-    int nf = (int)pv_get_int(a, "nf"), nk = (int)pv_get_int(a, "nk"), maxm = (int)pv_get_int(a, "modes");
-    double cmin = pv_get_double(a, "cmin"), cmax = pv_get_double(a, "cmax");
-    if (cmin == 0) cmin = 0.5 * slowest_cs(&site, 0);
-    if (cmax == 0) cmax = slowest_cs(&site, 1);
-    if (!(cmax > cmin)) pv_tool_fail(&tool, PV_ERR_USAGE, "cmax=%g m/s must exceed cmin=%g m/s", cmax, cmin);
-    pv_hydraulic hyd = pv_get_choice(a, "hydraulic") ? PV_HYD_IMPERMEABLE : PV_HYD_PERMEABLE;
+    static disp_run r;
+    setup(a, &r);
     int text = pv_get_choice(a, "format") == 0;
     if (!text) pv_tool_refuse_terminal_output(&tool);
-    double *g = pv_tool_alloc(&tool, (size_t)nk, sizeof *g), *kk = pv_tool_alloc(&tool, (size_t)nk, sizeof *kk);
-    double *res = pv_tool_alloc(&tool, (size_t)nf * 2 * maxm, sizeof *res); /* [f][c, att][mode] */
-    double *fs = pv_tool_alloc(&tool, (size_t)nf, sizeof *fs);
-    mode *ms = pv_tool_alloc(&tool, (size_t)maxm, sizeof *ms);
-    double ccrit = INFINITY, fcrit = NAN;
-    for (int i = 0; i < nf; i++) {
-        double f = nf > 1 ? fmin + (fmax - fmin) * i / (nf - 1) : fmin, w = 2 * M_PI * f;
-        fs[i] = f;
-        pv_hs_freq hf;
-        pv_layers_freq L;
-        if (pv_layers_freq_init(&L, &site, w, &hf, &err)) pv_tool_die(&tool, &err);
-        int n = find_modes(&hf, hyd, w / cmax, w / cmin, nk, maxm, g, kk, ms);
-        for (int m = 0; m < maxm; m++) {
-            res[((size_t)i * 2 + 0) * maxm + m] = m < n ? w / ms[m].k : NAN;
-            res[((size_t)i * 2 + 1) * maxm + m] = m < n ? ms[m].att : NAN;
+    double *c = pv_tool_alloc(&tool, (size_t)r.maxm, sizeof *c), *att = pv_tool_alloc(&tool, (size_t)r.maxm, sizeof *att);
+    for (int i = 0; i < r.nf; i++) {
+        double f = r.nf > 1 ? r.fmin + (r.fmax - r.fmin) * i / (r.nf - 1) : r.fmin;
+        r.fs[i] = f;
+        modes_at(&r, f, c, att);
+        for (int m = 0; m < r.maxm; m++) {
+            r.res[((size_t)i * 2 + 0) * r.maxm + m] = c[m];
+            r.res[((size_t)i * 2 + 1) * r.maxm + m] = att[m];
         }
-        if (n > 0 && w / ms[0].k < ccrit) {
-            ccrit = w / ms[0].k;
-            fcrit = f;
-        }
-        pv_tool_progress(&tool, 0, (size_t)i + 1, (size_t)nf);
+        pv_tool_progress(&tool, 0, (size_t)i + 1, (size_t)r.nf);
     }
-    if (text) {
-        printf("# pvdisp soil=%s%s%s: surface-wave modes from the peaks of |u_z/t_z|(k), %s surface\n",
-               pv_get_string(a, "soil"), emb ? " under embankment=" : "",
-               emb ? pv_get_string(a, "embankment") : "", hyd == PV_HYD_PERMEABLE ? "permeable" : "impermeable");
-        if (isfinite(ccrit))
-            printf("# critical speed estimate: %.6g m/s = %.6g km/h (the slowest mode-1 phase "
-                          "velocity, at %.4g Hz)\n", ccrit, ccrit * 3.6, fcrit);
-        else
-            printf("# critical speed estimate: no mode found between %g and %g m/s\n", cmin, cmax);
-        printf("# f[Hz]");
-        for (int m = 1; m <= maxm; m++) printf(" c%d[m/s] att%d[1/m]", m, m);
-        printf("\n");
-        for (int i = 0; i < nf; i++) {
-            printf("%.6g", fs[i]);
-            for (int m = 0; m < maxm; m++)
-                printf(" %.8g %.6g", res[((size_t)i * 2 + 0) * maxm + m],
-                              res[((size_t)i * 2 + 1) * maxm + m]);
-            printf("\n");
-        }
-    } else {
-        pv_frame fr;
-        if (pv_frame_init(&fr, PV_KIND_STAT, PV_F64, (uint64_t)nf * 2 * maxm, &err)) pv_tool_die(&tool, &err);
-        char **mn = pv_tool_alloc(&tool, (size_t)maxm, sizeof *mn), *buf = pv_tool_alloc(&tool, (size_t)maxm, 16);
-        for (int m = 0; m < maxm; m++) {
-            mn[m] = buf + 16 * m;
-            snprintf(mn[m], 16, "mode%d", m + 1);
-        }
-        static const char *const qn[] = {"c", "attenuation"};
-        /* axis 1 fastest: mode, then quantity, then frequency */
-        if (pv_frame_set_axis_labels(&fr, 1, "mode", (size_t)maxm, (const char *const *)mn) ||
-            pv_frame_set_axis_labels(&fr, 2, "quantity", 2, qn) ||
-            pv_frame_set_axis_coords(&fr, 3, "frequency", (size_t)nf, fs, "Hz"))
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-        memcpy(fr.data, res, (size_t)nf * 2 * maxm * sizeof *res);
-        pv_meta_set(&fr.meta, "disp.units", "c: m/s; attenuation: 1/m (half-power half-width in k)");
-        pv_meta_set(&fr.meta, "disp.critical_speed", "%.17g", isfinite(ccrit) ? ccrit : -1.0);
-        pv_meta_set(&fr.meta, PV_META_NONFINITE, "nan: the mode was not found at that frequency");
-        pv_tool_history(&tool, &fr);
-        pv_writer *wr = pv_writer_new(stdout, "<stdout>", 0);
-        if (!wr || pv_write(wr, &fr, &err) || pv_writer_close(wr, &err)) pv_tool_die(&tool, &err);
-        pv_frame_free(&fr);
-        free(mn);
-        free(buf);
-    }
-    free(g); free(kk); free(res); free(fs); free(ms);
+    double fcrit, ccrit = first_dip(&r, &fcrit);
+    if (r.unfollowed)
+        fprintf(stderr, "pvdisp: warning: %zu mode values not followed (first: mode %d at %.4g Hz): no compliance "
+                        "peak near the count's root; they read nan\n", r.unfollowed, r.first_unfollowed_mode,
+                r.first_unfollowed);
+    if (text) print_text(a, &r, ccrit, fcrit);
+    else write_frame(&r, ccrit);
+    free(c); free(att); free(r.g); free(r.kk); free(r.res); free(r.fs); free(r.ms);
     pv_args_free(a);
     pv_tool_finish(&tool);
 }

@@ -93,3 +93,36 @@ done
 c64=$(field q64.txt "$sel" 9) c100=$(field q100.txt "$sel" 9)
 check takt-long-train-cycles sh -c '[ "$1" -ge 2 ] && [ "$1" = "$2" ]' _ "$c64" "$c100"
 check takt-long-train-kbft2 near "$(field q100.txt "$sel" 8)" "$(field q64.txt "$sel" 8)" "$(calc 'x * 1e-3' x="$(field q64.txt "$sel" 8)")"
+
+# ---- 4. pvdisp names the fundamental mode by counting, not by scanning. An
+# undamped soft clay under a stiffer crust (the ledsgard profile, delta = 0):
+# the fundamental mode, trapped in the buried 41 m/s clay above ~20 Hz, is
+# mode 1 at every frequency (no nan), falls towards the clay's S speed, and
+# stays below modes 2 and 3; the estimate is its first dip (46.6 m/s near
+# 6.7 Hz), not the slowest value of a mislabelled branch (41.58 at 44 Hz).
+awk 'BEGIN { split("1.1 3.0 4.5 6.0", h, " "); split("72 41 65 87 100", vs, " "); split("500 500 1500 1500 1500", vp, " ")
+  split("1500 1260 1475 1475 1475", r, " ")
+  for (i = 1; i <= 5; i++) { nu = (vp[i]^2 - 2 * vs[i]^2) / (2 * (vp[i]^2 - vs[i]^2)); mu = r[i] * vs[i]^2
+    printf "%s soil=paper-elastic mu=%.10g nu=%.15g rho=%s delta=0\n", i < 5 ? "layer thickness=" h[i] : "halfspace", mu, nu, r[i] } }' > clay.site
+run pvdisp soil=clay.site
+expect disp-undamped-runs 0
+cp "$T/out" clay.txt
+awk "$AWK_NUM"'!/^#/ { n++; c1 = num($2); if ((isnum($4) && !(c1 < $4 + 0)) || (isnum($6) && !($4 + 0 < $6 + 0))) bad++
+        if ($1 >= 20 && prev && c1 > prev) up++; if ($1 >= 20) prev = c1; last = c1 }
+    END { exit !(n == 60 && nonnum == 0 && !bad && !up && last > 41 && last < 41.5) }' clay.txt &&
+    pass disp-fundamental-followed || fail disp-fundamental-followed "$(awk '!/^#/ && $1 % 10 == 4' clay.txt)"
+crit=$(sed -n 's/^# critical speed estimate: \([0-9.e+-]*\) m\/s.*at \([0-9.]*\) Hz.*/\1 \2/p' clay.txt)
+check disp-first-dip between "${crit% *}" 46.6 46.7
+check disp-first-dip-frequency between "${crit#* }" 6 7.5
+check disp-says-counted has clay.txt "# modes: counted"
+# mode 1 at 44 Hz is the count's root: the compliance of the undamped site peaks there
+c44=$(field clay.txt '$1 == 44' 2)
+check disp-mode1-44hz between "$c44" 41.5 41.65
+# damped, the scan misses modes the count has: nan, and said on stderr and in the header
+run pvdisp soil=ledsgard
+expect disp-damped-runs 0
+check disp-unfollowed-warned has "$T/err" "not followed"
+check disp-unfollowed-in-header has "$T/out" "# not followed:"
+# a saturated site has no count: said so, its peaks from the slowest as before
+run pvdisp soil=paper nf=3
+check disp-saturated-not-counted has "$T/out" "not counted: the half-space is saturated"
