@@ -384,6 +384,61 @@ static void table_depth(const hist *h, size_t c, const opts *o, pv_rfft *w, doub
 
 /* ---- text output ---- */
 
+/* Rows: series (component, receiver, hydraulic case); columns: quantities (axis 1). */
+static void print_series_rows(const pv_frame *f, const pv_axis *ax, size_t n1, size_t rest)
+{
+    pv_err err = {0};
+    const double *v = f->data;
+    printf("# component receiver y[m] z[m] hydraulic unit");
+    for (size_t q = 0; q < n1; q++)
+        printf(" %s%s", ax[0].labels[q], strcmp(ax[0].labels[q], "t_peak") == 0 ? "[s]" : "");
+    printf("\n");
+    double *ys = NULL, *zs = NULL;
+    size_t ny = 0, nz = 0;
+    pv_meta_get_list(&f->meta, "receivers.y", &ys, &ny, &err);
+    pv_meta_get_list(&f->meta, "receivers.z", &zs, &nz, &err);
+    for (size_t s = 0; s < rest; s++) {
+        size_t c = s % ax[1].n, r = (s / ax[1].n) % ax[2].n, k = s / (ax[1].n * ax[2].n);
+        printf("%s %s %.6g %.6g %s %s", ax[1].labels[c], ax[2].labels[r], r < ny ? ys[r] : NAN,
+               r < nz ? zs[r] : NAN, ax[3].labels[k], unit_of(ax[1].labels[c]));
+        for (size_t q = 0; q < n1; q++)
+            printf(" %.10g", v[q + n1 * s]);
+        printf("\n");
+    }
+    free(ys);
+    free(zs);
+}
+
+/* Rows: axis 1's coordinates; columns: the other axes flattened. */
+static void print_axis_rows(const pv_frame *f, const pv_axis *ax, int na, const char *meas, size_t n1, size_t rest)
+{
+    const double *v = f->data;
+    const char *vunit = pv_meta_get(&f->meta, "stat.units");
+    int series_axes = na == 4, bands = strcmp(ax[0].label, "f") == 0 && pv_meta_get(&f->meta, "stat.bands.nominal");
+    printf("# %s[%s]", ax[0].label, ax[0].unit);
+    if (bands)
+        printf(" f_nominal[Hz]");
+    for (size_t s = 0; s < rest; s++) {
+        if (series_axes) {
+            size_t c = s % ax[1].n, r = (s / ax[1].n) % ax[2].n, k = s / (ax[1].n * ax[2].n);
+            const char *u = meas && strcmp(meas, "bands") == 0 ? "dB" : meas && strcmp(meas, "kbf") == 0 ? "1"
+                                                                    : unit_of(ax[1].labels[c]);
+            printf(" %s@%s@%s[%s]", ax[1].labels[c], ax[2].labels[r], ax[3].labels[k], u);
+        } else {
+            printf(" %s[%s]", ax[1].labels[s], vunit ? vunit : "");
+        }
+    }
+    printf("\n");
+    for (size_t j = 0; j < n1; j++) {
+        printf("%.10g", pv_axis_coord(&ax[0], j));
+        if (bands && j < PV_NBANDS)
+            printf(" %s", pv_band_nominal((int)j));
+        for (size_t s = 0; s < rest; s++)
+            printf(" %.10g", v[j + n1 * s]);
+        printf("\n");
+    }
+}
+
 static void print_text(const pv_frame *f, int first)
 {
     pv_err err = {0};
@@ -397,57 +452,11 @@ static void print_text(const pv_frame *f, int first)
     if (!first)
         printf("\n\n");
     printf("# pvstat measure=%s%s%s\n", meas ? meas : "?", units ? "; units: " : "", units ? units : "");
-    const double *v = f->data;
     size_t n1 = ax[0].n, rest = n1 ? f->count / n1 : 0;
-    if (ax[0].labels) { /* rows: series; columns: quantities */
-        printf("# component receiver y[m] z[m] hydraulic unit");
-        for (size_t q = 0; q < n1; q++)
-            printf(" %s%s", ax[0].labels[q], strcmp(ax[0].labels[q], "t_peak") == 0 ? "[s]" : "");
-        printf("\n");
-        double *ys = NULL, *zs = NULL;
-        size_t ny = 0, nz = 0;
-        pv_meta_get_list(&f->meta, "receivers.y", &ys, &ny, &err);
-        pv_meta_get_list(&f->meta, "receivers.z", &zs, &nz, &err);
-        for (size_t s = 0; s < rest; s++) {
-            size_t c = s % ax[1].n, r = (s / ax[1].n) % ax[2].n, k = s / (ax[1].n * ax[2].n);
-            printf("%s %s %.6g %.6g %s %s", ax[1].labels[c], ax[2].labels[r], r < ny ? ys[r] : NAN,
-                   r < nz ? zs[r] : NAN, ax[3].labels[k], unit_of(ax[1].labels[c]));
-            for (size_t q = 0; q < n1; q++)
-                printf(" %.10g", v[q + n1 * s]);
-            printf("\n");
-        }
-        free(ys);
-        free(zs);
-    } else { /* rows: axis 1; columns: the other axes flattened */
-        const char *vunit = pv_meta_get(&f->meta, "stat.units");
-        int series_axes = na == 4;
-        printf("# %s[%s]", ax[0].label, ax[0].unit);
-        if (strcmp(ax[0].label, "f") == 0 && pv_meta_get(&f->meta, "stat.bands.nominal"))
-            printf(" f_nominal[Hz]");
-        for (size_t s = 0; s < rest; s++) {
-            if (series_axes) {
-                size_t c = s % ax[1].n, r = (s / ax[1].n) % ax[2].n, k = s / (ax[1].n * ax[2].n);
-                const char *u = strcmp(meas, "bands") == 0 ? "dB" : strcmp(meas, "kbf") == 0 ? "1"
-                                                                 : unit_of(ax[1].labels[c]);
-                printf(" %s@%s@%s[%s]", ax[1].labels[c], ax[2].labels[r], ax[3].labels[k], u);
-            } else {
-                printf(" %s[%s]", ax[1].labels[s], vunit ? vunit : "");
-            }
-        }
-        printf("\n");
-        char nom[PV_NBANDS][8];
-        int bands = strcmp(ax[0].label, "f") == 0 && pv_meta_get(&f->meta, "stat.bands.nominal");
-        for (int b = 0; bands && b < PV_NBANDS; b++)
-            snprintf(nom[b], sizeof nom[b], "%s", pv_band_nominal(b));
-        for (size_t j = 0; j < n1; j++) {
-            printf("%.10g", pv_axis_coord(&ax[0], j));
-            if (bands && j < PV_NBANDS)
-                printf(" %s", nom[j]);
-            for (size_t s = 0; s < rest; s++)
-                printf(" %.10g", v[j + n1 * s]);
-            printf("\n");
-        }
-    }
+    if (ax[0].labels)
+        print_series_rows(f, ax, n1, rest);
+    else
+        print_axis_rows(f, ax, na, meas, n1, rest);
     for (int i = 0; i < na; i++)
         pv_axis_free(&ax[i]);
 }

@@ -310,6 +310,58 @@ static int list_elem(const pv_param *p, const char *elem, const char *unit, doub
     return 0;
 }
 
+/* "a:b:n" in copy (s as written): n points from a to b inclusive into
+ * *vals (malloc'd), *n their count. */
+static int parse_range(const pv_param *p, const char *s, char *copy, double **vals, size_t *n, pv_err *err)
+{
+    char *items[3], *colon = strchr(copy, ':');
+    items[0] = copy;
+    *colon = '\0';
+    items[1] = colon + 1;
+    char *c2 = strchr(items[1], ':');
+    long cnt;
+    if (!c2 || strchr(c2 + 1, ':'))
+        return pv_fail(err, PV_ERR_USAGE, "%s=%s: a range is first:last:count", p->name, s);
+    *c2 = '\0';
+    items[2] = c2 + 1;
+    if (parse_long(items[2], &cnt) != 0 || cnt < 1 || cnt > LIST_MAX)
+        return pv_fail(err, PV_ERR_USAGE, "%s=%s: count '%s' is not an integer in 1..%d", p->name, s, items[2],
+                       LIST_MAX);
+    const char *unit = items[1] + pv_number_span(items[1]);
+    double a, b;
+    if (list_elem(p, items[0], unit, &a, err) || list_elem(p, items[1], "", &b, err))
+        return -1;
+    if (!(*vals = malloc((size_t)cnt * sizeof **vals)))
+        return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
+    for (long j = 0; j < cnt; j++)
+        (*vals)[j] = cnt == 1 ? a : j == cnt - 1 ? b : a + (b - a) * (double)j / (double)(cnt - 1);
+    *n = (size_t)cnt;
+    return 0;
+}
+
+/* "x,y,z" in copy (s as written), n elements, into *vals (malloc'd); a
+ * unit on the last applies to those without one. */
+static int parse_elements(const pv_param *p, const char *s, char *copy, size_t n, double **vals, pv_err *err)
+{
+    if (!(*vals = malloc(n * sizeof **vals)))
+        return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
+    const char *last = strrchr(copy, ',');
+    last = last ? last + 1 : copy;
+    const char *unit = last + pv_number_span(last);
+    char *tok = copy;
+    for (size_t j = 0; j < n; j++) {
+        char *comma = strchr(tok, ',');
+        if (comma)
+            *comma = '\0';
+        if (!*tok)
+            return pv_fail(err, PV_ERR_USAGE, "%s=%s: empty element %zu", p->name, s, j + 1);
+        if (list_elem(p, tok, unit, &(*vals)[j], err))
+            return -1;
+        tok = comma ? comma + 1 : tok + strlen(tok);
+    }
+    return 0;
+}
+
 static int parse_list(const pv_param *p, const char *s, pval *v, pv_err *err)
 {
     if (!*s)
@@ -322,77 +374,23 @@ static int parse_list(const pv_param *p, const char *s, pval *v, pv_err *err)
     char *copy = strdup(s);
     if (!copy)
         return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
-    char *items[3];
-    int rc = -1;
     double *vals = NULL;
-    char *colon = n == 1 ? strchr(copy, ':') : NULL;
-    if (colon) {
-        /* a:b:n, n points from a to b inclusive */
-        items[0] = copy;
-        *colon = '\0';
-        items[1] = colon + 1;
-        char *c2 = strchr(items[1], ':');
-        long cnt;
-        if (!c2 || strchr(c2 + 1, ':')) {
-            pv_fail(err, PV_ERR_USAGE, "%s=%s: a range is first:last:count", p->name, s);
-            goto out;
-        }
-        *c2 = '\0';
-        items[2] = c2 + 1;
-        if (parse_long(items[2], &cnt) != 0 || cnt < 1 || cnt > LIST_MAX) {
-            pv_fail(err, PV_ERR_USAGE, "%s=%s: count '%s' is not an integer in 1..%d", p->name,
-                    s, items[2], LIST_MAX);
-            goto out;
-        }
-        const char *unit = items[1] + pv_number_span(items[1]);
-        double a, b;
-        if (list_elem(p, items[0], unit, &a, err) || list_elem(p, items[1], "", &b, err))
-            goto out;
-        if (!(vals = malloc((size_t)cnt * sizeof *vals))) {
-            pv_fail(err, PV_ERR_RUNTIME, "out of memory");
-            goto out;
-        }
-        for (long j = 0; j < cnt; j++)
-            vals[j] = cnt == 1 ? a : j == cnt - 1 ? b : a + (b - a) * (double)j / (double)(cnt - 1);
-        n = (size_t)cnt;
-    } else {
-        if (!(vals = malloc(n * sizeof *vals))) {
-            pv_fail(err, PV_ERR_RUNTIME, "out of memory");
-            goto out;
-        }
-        const char *last = strrchr(copy, ',');
-        last = last ? last + 1 : copy;
-        const char *unit = last + pv_number_span(last);
-        char *tok = copy;
-        for (size_t j = 0; j < n; j++) {
-            char *comma = strchr(tok, ',');
-            if (comma)
-                *comma = '\0';
-            if (!*tok) {
-                pv_fail(err, PV_ERR_USAGE, "%s=%s: empty element %zu", p->name, s, j + 1);
-                goto out;
-            }
-            if (list_elem(p, tok, unit, &vals[j], err))
-                goto out;
-            tok = comma ? comma + 1 : tok + strlen(tok);
-        }
-    }
-    for (size_t j = 0; j < n; j++) {
+    int rc = n == 1 && strchr(copy, ':') ? parse_range(p, s, copy, &vals, &n, err)
+                                         : parse_elements(p, s, copy, n, &vals, err);
+    for (size_t j = 0; rc == 0 && j < n; j++) {
         char txt[64];
         if (!isfinite(vals[j])) { /* a range whose step overflows: -1e308:1e308:3 */
-            pv_fail(err, PV_ERR_USAGE, "%s=%s: value %zu is out of the range of a double",
-                    p->name, s, j + 1);
-            goto out;
+            rc = pv_fail(err, PV_ERR_USAGE, "%s=%s: value %zu is out of the range of a double", p->name, s, j + 1);
+            break;
         }
         snprintf(txt, sizeof txt, "%g", vals[j]);
-        if (check_range(p, txt, vals[j], err) != 0)
-            goto out;
+        rc = check_range(p, txt, vals[j], err);
     }
-    v->list = vals;
-    v->nlist = n;
-    vals = NULL;
-    rc = 0;
-out:
+    if (rc == 0) {
+        v->list = vals;
+        v->nlist = n;
+        vals = NULL;
+    }
     free(vals);
     free(copy);
     return rc;

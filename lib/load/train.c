@@ -168,129 +168,140 @@ static int parse_load(const where *w, const char *text, double unit, double *out
     return 0;
 }
 
+/* A train file being read: the train, where we are, the unit of bare
+ * loads (N per number; 0: none given) and each axle's line. */
+typedef struct {
+    pv_train *t;
+    where w;
+    double unit;
+    int *line_of;
+    size_t cap_lines;
+} train_reading;
+
+/* "name ...": the rest of the line, words joined by one blank. */
+static int name_line(train_reading *r, char *rest)
+{
+    pv_train *t = r->t;
+    char *wd[8];
+    int nn = split(rest, wd, 8), i;
+    size_t l = 0;
+    t->name[0] = '\0';
+    for (i = 0; nn <= 8 && i < nn; i++) {
+        if (l + strlen(wd[i]) + 2 > sizeof t->name)
+            break;
+        l += (size_t)snprintf(t->name + l, sizeof t->name - l, "%s%s", i ? " " : "", wd[i]);
+    }
+    if (nn == 0)
+        return bad(&r->w, "'name' needs a value");
+    if (nn > 8 || i < nn)
+        return bad(&r->w, "the name is longer than %zu bytes or 8 words", sizeof t->name - 1);
+    if (!pv_meta_valid_value(t->name))
+        return bad(&r->w, "the name is not valid UTF-8 text");
+    return 0;
+}
+
+static int units_line(train_reading *r, char **wd, int nw)
+{
+    if (nw != 2 || (strcmp(wd[1], "N") != 0 && strcmp(wd[1], "kN") != 0 && strcmp(wd[1], "MN") != 0))
+        return bad(&r->w, "'units' must be N, kN or MN");
+    r->unit = wd[1][0] == 'N' ? 1.0 : wd[1][0] == 'k' ? 1e3 : 1e6;
+    return 0;
+}
+
+/* The axle at pos (written text) after those before it: the first at 0, no
+ * two at one position, in order of increasing position. */
+static int axle_in_order(const train_reading *r, double pos, const char *text)
+{
+    const pv_train *t = r->t;
+    if (t->n == 0 && pos != 0)
+        return bad(&r->w, "the first axle is at %s m; positions are measured from the first "
+                          "axle, so it must be at 0", text);
+    if (t->n == 0)
+        return 0;
+    double prev = t->ax[t->n - 1].pos;
+    char msg[200];
+    if (pos == prev) {
+        snprintf(msg, sizeof msg, "duplicate axle at %g m (also on line %d)", pos, r->line_of[t->n - 1]);
+        return bad(&r->w, "%s", msg);
+    }
+    if (pos < prev) {
+        snprintf(msg, sizeof msg,
+                 "axle at %g m is ahead of the previous one at %g m (line %d): "
+                 "list the axles in order of increasing position", pos, prev, r->line_of[t->n - 1]);
+        return bad(&r->w, "%s", msg);
+    }
+    return 0;
+}
+
+/* "position load" (the load may be two words: 152 kN). */
+static int axle_line(train_reading *r, char **wd, int nw)
+{
+    double pos, load;
+    if (!isdigit((unsigned char)wd[0][0]) && wd[0][0] != '-' && wd[0][0] != '+' && wd[0][0] != '.')
+        return bad(&r->w, "unknown keyword '%s' (name, units, or an axle line 'position load')", wd[0]);
+    if (nw < 2 || nw > 3)
+        return bad(&r->w, "an axle line is 'position load' (e.g. 2.5 152kN)");
+    char lt[96];
+    if (strlen(wd[1]) + (nw == 3 ? strlen(wd[2]) : 0) >= sizeof lt)
+        return bad(&r->w, "axle load '%s%s' is too long for a number with a unit", wd[1], nw == 3 ? wd[2] : "");
+    snprintf(lt, sizeof lt, "%s%s", wd[1], nw == 3 ? wd[2] : "");
+    pv_err e = {0};
+    if (pv_parse_quantity(wd[0], PV_U_LENGTH, &pos, &e) != 0)
+        return bad(&r->w, "bad axle position '%s' (metres behind the first axle)", wd[0]);
+    if (parse_load(&r->w, lt, r->unit, &load) != 0)
+        return -1;
+    if (load < 0)
+        return bad(&r->w, "axle load %s is negative", lt);
+    if (load == 0)
+        return bad(&r->w, "axle load %s is zero", lt);
+    if (axle_in_order(r, pos, wd[0]) != 0)
+        return -1;
+    if (r->t->n >= r->cap_lines) {
+        r->cap_lines = r->cap_lines ? 2 * r->cap_lines : 16;
+        int *l = realloc(r->line_of, r->cap_lines * sizeof *l);
+        if (!l)
+            return pv_fail(r->w.err, PV_ERR_RUNTIME, "out of memory");
+        r->line_of = l;
+    }
+    r->line_of[r->t->n] = r->w.line;
+    return pv_train_push(r->t, pos, load, r->w.err);
+}
+
+/* One line, its comment cut off. */
+static int train_line(train_reading *r, char *ln)
+{
+    char *hash = strchr(ln, '#');
+    if (hash)
+        *hash = '\0';
+    char *wd[8], *lead = ln + strspn(ln, " \t\r");
+    if (strncmp(lead, "name", 4) == 0 && (lead[4] == '\0' || strchr(" \t\r", lead[4])))
+        return name_line(r, lead + 4);
+    int nw = split(ln, wd, 6);
+    if (nw == 0)
+        return 0;
+    if (strcmp(wd[0], "units") == 0)
+        return units_line(r, wd, nw);
+    return axle_line(r, wd, nw);
+}
+
 int pv_train_parse(const char *text, const char *fname, pv_train *t, pv_err *err)
 {
     memset(t, 0, sizeof *t);
     snprintf(t->source, sizeof t->source, "%s", fname);
-    double unit = 0; /* N per bare number; 0: none given */
     char *copy = strdup(text);
     if (!copy)
         return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
-    where w = {fname, 0, err};
-    int rc = 0, *line_of = NULL;
-    size_t cap_lines = 0;
-    char *save = NULL;
-    for (char *ln = copy; ln && rc == 0; ln = save) {
-        save = strchr(ln, '\n');
-        if (save)
-            *save++ = '\0';
-        w.line++;
-        char *hash = strchr(ln, '#');
-        if (hash)
-            *hash = '\0';
-        char *wd[8];
-        char *lead = ln + strspn(ln, " \t\r");
-        if (strncmp(lead, "name", 4) == 0 && (lead[4] == '\0' || strchr(" \t\r", lead[4]))) {
-            /* the name is the rest of the line, words joined by one blank */
-            int nn = split(lead + 4, wd, 8), i;
-            size_t l = 0;
-            t->name[0] = '\0';
-            for (i = 0; nn <= 8 && i < nn; i++) {
-                if (l + strlen(wd[i]) + 2 > sizeof t->name)
-                    break;
-                l += (size_t)snprintf(t->name + l, sizeof t->name - l, "%s%s", i ? " " : "", wd[i]);
-            }
-            if (nn == 0)
-                rc = bad(&w, "'name' needs a value");
-            else if (nn > 8 || i < nn)
-                rc = bad(&w, "the name is longer than %zu bytes or 8 words", sizeof t->name - 1);
-            else if (!pv_meta_valid_value(t->name))
-                rc = bad(&w, "the name is not valid UTF-8 text");
-            if (rc)
-                break;
-            continue;
-        }
-        int nw = split(ln, wd, 6);
-        if (nw == 0)
-            continue;
-        if (strcmp(wd[0], "units") == 0) {
-            if (nw != 2 || (strcmp(wd[1], "N") != 0 && strcmp(wd[1], "kN") != 0 &&
-                            strcmp(wd[1], "MN") != 0)) {
-                rc = bad(&w, "'units' must be N, kN or MN");
-                break;
-            }
-            unit = wd[1][0] == 'N' ? 1.0 : wd[1][0] == 'k' ? 1e3 : 1e6;
-            continue;
-        }
-        double pos, load;
-        if (!isdigit((unsigned char)wd[0][0]) && wd[0][0] != '-' && wd[0][0] != '+' &&
-            wd[0][0] != '.') {
-            rc = bad(&w, "unknown keyword '%s' (name, units, or an axle line 'position load')", wd[0]);
-            break;
-        }
-        if (nw < 2 || nw > 3) {
-            rc = bad(&w, "an axle line is 'position load' (e.g. 2.5 152kN)");
-            break;
-        }
-        char lt[96];
-        if (strlen(wd[1]) + (nw == 3 ? strlen(wd[2]) : 0) >= sizeof lt) {
-            rc = bad(&w, "axle load '%s%s' is too long for a number with a unit", wd[1],
-                     nw == 3 ? wd[2] : "");
-            break;
-        }
-        snprintf(lt, sizeof lt, "%s%s", wd[1], nw == 3 ? wd[2] : "");
-        pv_err e = {0};
-        if (pv_parse_quantity(wd[0], PV_U_LENGTH, &pos, &e) != 0) {
-            rc = bad(&w, "bad axle position '%s' (metres behind the first axle)", wd[0]);
-            break;
-        }
-        if ((rc = parse_load(&w, lt, unit, &load)) != 0)
-            break;
-        if (load < 0) {
-            rc = bad(&w, "axle load %s is negative", lt);
-            break;
-        }
-        if (load == 0) {
-            rc = bad(&w, "axle load %s is zero", lt);
-            break;
-        }
-        if (t->n == 0 && pos != 0) {
-            rc = bad(&w, "the first axle is at %s m; positions are measured from the first "
-                         "axle, so it must be at 0", wd[0]);
-            break;
-        }
-        if (t->n > 0) {
-            double prev = t->ax[t->n - 1].pos;
-            char msg[200];
-            if (pos == prev) {
-                snprintf(msg, sizeof msg, "duplicate axle at %g m (also on line %d)", pos,
-                         line_of[t->n - 1]);
-                rc = bad(&w, "%s", msg);
-                break;
-            }
-            if (pos < prev) {
-                snprintf(msg, sizeof msg,
-                         "axle at %g m is ahead of the previous one at %g m (line %d): "
-                         "list the axles in order of increasing position", pos, prev,
-                         line_of[t->n - 1]);
-                rc = bad(&w, "%s", msg);
-                break;
-            }
-        }
-        if (t->n >= cap_lines) {
-            cap_lines = cap_lines ? 2 * cap_lines : 16;
-            int *l = realloc(line_of, cap_lines * sizeof *l);
-            if (!l) {
-                rc = pv_fail(err, PV_ERR_RUNTIME, "out of memory");
-                break;
-            }
-            line_of = l;
-        }
-        line_of[t->n] = w.line;
-        rc = pv_train_push(t, pos, load, err);
+    train_reading r = {t, {fname, 0, err}, 0, NULL, 0};
+    int rc = 0;
+    for (char *ln = copy, *next; ln && rc == 0; ln = next) {
+        next = strchr(ln, '\n');
+        if (next)
+            *next++ = '\0';
+        r.w.line++;
+        rc = train_line(&r, ln);
     }
     free(copy);
-    free(line_of);
+    free(r.line_of);
     if (rc == 0 && t->n == 0)
         rc = pv_fail(err, PV_ERR_USAGE, "%s: no axles (an empty train)", fname);
     if (rc == 0 && !t->name[0])
