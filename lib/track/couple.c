@@ -15,6 +15,7 @@
  * column-major, LAPACK's own layout, so that LAPACKE copies nothing. */
 #include "couple.h"
 #include "cnum.h"
+#include "condense.h"
 
 #include <lapacke.h>
 #include <math.h>
@@ -29,11 +30,20 @@ struct pv_couple_plan {
     size_t n3, n;                  /* 3M; the system's size: 2 n3, and the mortar's block */
     pv_track_tab tt;               /* the track's load, rail weights, weak/literal operator */
     pv_mortar *mortar;             /* the mortar's block; NULL for the other forms */
-    double complex *A, *b;         /* the system (column-major, n x n); b: load, then solution */
+    double complex *A, *b;         /* the system (column-major, n x n) and its right-hand side */
+    double complex *x;             /* the solution (n) */
     double complex (*K)[6][6];     /* the layer's modal stiffness, mode m < M */
     double complex *work;          /* zgecon: 2n */
     double *rs, *cs, *rwork;       /* row scales, column scales (n each); zgecon: 2n */
     lapack_int *ipiv;
+    /* the condensed system (KT = 0: every form but weak and literal): u_top
+     * eliminated mode by mode, its nR = n - n3 unknowns u_bot and the
+     * mortar's block; nc of the latter's columns (the contact tractions)
+     * reach the top rows */
+    int condense;                  /* 1: solve condensed (pv_couple_plan_condense) */
+    pv_condense cd;
+    double complex *S, *bS;        /* the condensed system (nR x nR) and its right-hand side */
+    pv_couple_stats st;            /* the last solve's */
 };
 
 /* Indices, with M, Mk, n3 and n of the plan in scope. */
@@ -88,15 +98,22 @@ int pv_couple_lapack_check(int info, const char *routine, const char *step, doub
     return step_fail(err, step, q, "%s info %d", routine, info);
 }
 
-size_t pv_couple_plan_unknowns(const pv_couple_plan *p) { return p->n; }
+size_t pv_couple_plan_unknowns(const pv_couple_plan *p) { return p->condense ? p->cd.nR : p->n; }
+size_t pv_couple_plan_size(const pv_couple_plan *p) { return p->n; }
+void pv_couple_plan_condense(pv_couple_plan *p, int on) { p->condense = on && p->S != NULL; }
+pv_couple_stats pv_couple_plan_stats(const pv_couple_plan *p) { return p->st; }
 
 void pv_couple_plan_free(pv_couple_plan *p)
 {
     if (!p) return;
     pv_track_tab_free(&p->tt);
     pv_mortar_free(p->mortar);
+    pv_condense_free(&p->cd);
     free(p->A);
     free(p->b);
+    free(p->x);
+    free(p->S);
+    free(p->bS);
     free(p->K);
     free(p->work);
     free(p->rs);
@@ -111,13 +128,22 @@ static int plan_alloc(pv_couple_plan *p)
     const size_t n = p->n;
     p->A = malloc(n * n * sizeof *p->A);
     p->b = malloc(n * sizeof *p->b);
+    p->x = malloc(n * sizeof *p->x);
     p->K = malloc((size_t)p->E.M * sizeof *p->K);
     p->work = malloc(2 * n * sizeof *p->work);
     p->rs = malloc(n * sizeof *p->rs);
     p->cs = malloc(n * sizeof *p->cs);
     p->rwork = malloc(2 * n * sizeof *p->rwork);
     p->ipiv = malloc(n * sizeof *p->ipiv);
-    return p->A && p->b && p->K && p->work && p->rs && p->cs && p->rwork && p->ipiv ? 0 : -1;
+    if (!(p->A && p->b && p->x && p->K && p->work && p->rs && p->cs && p->rwork && p->ipiv)) return -1;
+    if (!p->condense) return 0;
+    /* the condensed system: the top rows reach the contact tractions of the mortar's block only */
+    int np, nr;
+    size_t nc = p->mortar ? (size_t)pv_mortar_sizes(&p->E.track, p->E.a, p->E.M, &np, &nr) : 0;
+    if (pv_condense_init(&p->cd, p->E.M, n, nc)) return -1;
+    p->S = malloc(p->cd.nR * p->cd.nR * sizeof *p->S);
+    p->bS = malloc(p->cd.nR * sizeof *p->bS);
+    return p->S && p->bS ? 0 : -1;
 }
 
 pv_couple_plan *pv_couple_plan_new(const pv_embankment *E, int Mk, pv_err *err)
@@ -138,6 +164,7 @@ pv_couple_plan *pv_couple_plan_new(const pv_embankment *E, int Mk, pv_err *err)
         goto fail;
     /* unknowns: u_top, u_bot; mortar: its block (contact tractions, plate, rails U_R, V_R) */
     p->n = 2 * p->n3 + (p->mortar ? pv_mortar_unknowns(p->mortar) : 0);
+    p->condense = p->tt.geo == NULL; /* KT = 0: each mode's top rows stand alone */
     if (plan_alloc(p)) goto oom;
     return p;
 oom:
@@ -213,14 +240,21 @@ static int assemble(pv_couple_plan *p, double q, double omega, const double comp
     return 0;
 }
 
+/* A system to equilibrate and solve in place: the whole one (A, b of the
+ * plan) or the condensed one (S, bS); columns from col0 on are the mortar's. */
+typedef struct {
+    double complex *A, *b;
+    size_t n, col0;
+} linsys;
+
 /* Step 2: rows scaled to max norm 1 (|re| + |im|, within sqrt 2 of the
  * modulus, needs no hypot), then the mortar's columns (tractions and body
  * unknowns) likewise. A zero or non-finite row is an error (a NaN entry
  * too: the row maxima keep it). */
-static int equilibrate(pv_couple_plan *p, double q, pv_err *err)
+static int equilibrate(pv_couple_plan *p, const linsys *L, double q, pv_err *err)
 {
-    const size_t n = p->n, off = 2 * p->n3;
-    double complex *A = p->A;
+    const size_t n = L->n;
+    double complex *A = L->A;
     double *rs = p->rs;
     for (size_t i = 0; i < n; i++) rs[i] = 0;
     for (size_t j = 0; j < n; j++)
@@ -232,11 +266,11 @@ static int equilibrate(pv_couple_plan *p, double q, pv_err *err)
         if (!(rs[i] > 0) || !isfinite(rs[i]))
             return step_fail(err, "equilibrate", q, "system row %zu is %s", i, rs[i] == 0 ? "zero" : "not finite");
         rs[i] = 1 / rs[i];
-        p->b[i] *= rs[i];
+        L->b[i] *= rs[i];
     }
     for (size_t j = 0; j < n; j++)
         for (size_t i = 0; i < n; i++) AT(i, j) *= rs[i];
-    for (size_t j = off; j < n; j++) {
+    for (size_t j = L->col0; j < n; j++) {
         double s = 0;
         for (size_t i = 0; i < n; i++) s = fmax(s, fabs(creal(AT(i, j))) + fabs(cimag(AT(i, j))));
         p->cs[j] = 1;
@@ -263,18 +297,46 @@ static double norm1(const double complex *A, size_t n)
     return m;
 }
 
-static int factor_solve(pv_couple_plan *p, double q, double *rcond, pv_err *err)
+static int factor_solve(pv_couple_plan *p, const linsys *L, double q, double *rcond, pv_err *err)
 {
-    const lapack_int n = (lapack_int)p->n;
-    double anorm = norm1(p->A, p->n);
-    lapack_int info = LAPACKE_zgetrf_work(LAPACK_COL_MAJOR, n, n, p->A, n, p->ipiv);
+    const lapack_int n = (lapack_int)L->n;
+    double anorm = norm1(L->A, L->n);
+    lapack_int info = LAPACKE_zgetrf_work(LAPACK_COL_MAJOR, n, n, L->A, n, p->ipiv);
     if (pv_couple_lapack_check((int)info, "zgetrf", "factor", q, err)) return -1;
-    info = LAPACKE_zgecon_work(LAPACK_COL_MAJOR, '1', n, p->A, n, anorm, rcond, p->work, p->rwork);
+    info = LAPACKE_zgecon_work(LAPACK_COL_MAJOR, '1', n, L->A, n, anorm, rcond, p->work, p->rwork);
     if (pv_couple_lapack_check((int)info, "zgecon", "condition estimate", q, err)) return -1;
-    info = LAPACKE_zgetrs_work(LAPACK_COL_MAJOR, 'N', n, 1, p->A, n, p->ipiv, p->b, n);
+    info = LAPACKE_zgetrs_work(LAPACK_COL_MAJOR, 'N', n, 1, L->A, n, p->ipiv, L->b, n);
     if (pv_couple_lapack_check((int)info, "zgetrs", "solve", q, err)) return -1;
-    for (size_t j = 2 * p->n3; j < p->n; j++) p->b[j] *= p->cs[j];
+    for (size_t j = L->col0; j < L->n; j++) L->b[j] *= p->cs[j];
     return 0;
+}
+
+/* Steps 2 and 3 on the whole system: the solution into x. */
+static int solve_whole(pv_couple_plan *p, double q, double *rcond, pv_err *err)
+{
+    linsys L = {p->A, p->b, p->n, 2 * p->n3};
+    if (equilibrate(p, &L, q, err) || factor_solve(p, &L, q, rcond, err)) return -1;
+    memcpy(p->x, p->b, p->n * sizeof *p->x);
+    return 0;
+}
+
+/* Steps 2 and 3 on the condensed system (condense.h), u_top substituted
+ * back, and the solution's backward error on the whole system, which A and
+ * b still are. Returns 0, or 1 for the whole system to be solved instead:
+ * when the backward error exceeds PV_COUPLE_BERR_MAX, so the condensation is
+ * never less accurate than the whole LU, and when a step fails (a singular
+ * block, a zero, NaN or singular condensed system), so a failure is found
+ * and named by the whole system's steps as before. */
+static int solve_condensed(pv_couple_plan *p, double q, double *rcond)
+{
+    pv_condense *cd = &p->cd;
+    pv_err ignored = {0};
+    if (pv_condense_system(cd, p->A, p->b, p->S, p->bS)) return 1;
+    linsys L = {p->S, p->bS, cd->nR, cd->n3};
+    if (equilibrate(p, &L, q, &ignored) || factor_solve(p, &L, q, rcond, &ignored)) return 1;
+    pv_condense_back(cd, p->bS, p->x);
+    p->st.berr = pv_backward_error(p->A, p->n, p->x, p->b, p->work, p->rwork);
+    return p->st.berr <= PV_COUPLE_BERR_MAX ? 0 : 1;
 }
 
 /* The mortar's outputs into the coupling's (whose field names the callers use). */
@@ -296,7 +358,7 @@ static int extract(const pv_couple_plan *p, double q, pv_couple_out *out, pv_err
 {
     const int M = p->E.M;
     const size_t n3 = p->n3, n = p->n;
-    const double complex *x = p->b, (*K)[6][6] = (const double complex (*)[6][6])p->K;
+    const double complex *x = p->x, (*K)[6][6] = (const double complex (*)[6][6])p->K;
     for (size_t i = 0; i < n3; i++) {
         out->u_top[i] = x[i];
         out->u_bot[i] = x[n3 + i];
@@ -337,8 +399,14 @@ int pv_couple_solve_plan(pv_couple_plan *p, double q, double omega, const double
                          pv_err *err)
 {
     if (assemble(p, q, omega, C, err)) return -1;
-    if (equilibrate(p, q, err)) return -1;
-    if (factor_solve(p, q, &out->rcond, err)) return -1;
+    p->st = (pv_couple_stats){.condensed = p->condense, .berr = 0};
+    int rc = p->condense ? solve_condensed(p, q, &out->rcond) : 1;
+    if (rc) {
+        /* the condensation overwrote neither A nor b */
+        p->st.condensed = 0;
+        p->st.fell_back = p->condense;
+        if (solve_whole(p, q, &out->rcond, err)) return -1;
+    }
     return extract(p, q, out, err);
 }
 

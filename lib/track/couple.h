@@ -44,8 +44,25 @@ int pv_embankment_check(const pv_embankment *E, pv_err *err);
 typedef struct pv_couple_plan pv_couple_plan;
 pv_couple_plan *pv_couple_plan_new(const pv_embankment *E, int Mk, pv_err *err);
 void pv_couple_plan_free(pv_couple_plan *p);
-/* The size of the plan's linear system (for the benchmark's flop count). */
+/* The size of the plan's LU (for the benchmark's flop count): the condensed
+ * system's when it condenses, else the whole system's (pv_couple_plan_size). */
 size_t pv_couple_plan_unknowns(const pv_couple_plan *p);
+size_t pv_couple_plan_size(const pv_couple_plan *p);
+
+/* Where the track operator is zero (sleeper=mortar, track=none, strip) a
+ * plan condenses: u_top is eliminated mode by mode and the LU works on u_bot
+ * and the mortar's block (condense.h); each solution's componentwise
+ * backward error on the whole system is checked, and above
+ * PV_COUPLE_BERR_MAX the whole system is solved instead. on = 0 solves the
+ * whole system always (the reference of tests/unit/test_couple_plan.c). */
+#define PV_COUPLE_BERR_MAX 1e-12
+void pv_couple_plan_condense(pv_couple_plan *p, int on);
+typedef struct {
+    int condensed; /* the last solve was the condensed one */
+    int fell_back; /* it was meant to be and the whole system was solved instead */
+    double berr;   /* the condensed solution's backward error (0 when not computed) */
+} pv_couple_stats;
+pv_couple_stats pv_couple_plan_stats(const pv_couple_plan *p);
 
 /* C is the kernel's compliance of this case, 3Mk x 3Mk. The outputs
  * (allocated by the caller, 3M each) are per unit axle load (1 N).

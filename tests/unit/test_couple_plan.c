@@ -3,7 +3,9 @@
  * embankment on a ground that does not hold it is exactly singular and
  * fails at the factor step with its q named; a NaN in the compliance fails
  * at the equilibration; pv_couple_plan_new refuses what
- * pv_embankment_check refuses and a kernel with fewer modes. */
+ * pv_embankment_check refuses and a kernel with fewer modes; the condensed
+ * solve (u_top eliminated mode by mode) agrees with the whole system's LU to
+ * round-off, and where it cannot solve it falls back to the whole system. */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -117,6 +119,69 @@ static void test_reuse(const kernels *k, pv_track_kind kind, pv_sleeper_form for
     pv_couple_plan_free(p);
 }
 
+/* Largest |a_i - b_i| over max |b_i| of n values. */
+static double rel_change(const double complex *a, const double complex *b, size_t n)
+{
+    double d = 0, m = 0;
+    for (size_t i = 0; i < n; i++) {
+        d = fmax(d, cabs(a[i] - b[i]));
+        m = fmax(m, cabs(b[i]));
+    }
+    return m > 0 ? d / m : d;
+}
+
+/* Every output of a condensed solve against the whole system's, relative to
+ * the size of each output. */
+static double outputs_change(const result *x, const result *y)
+{
+    const pv_couple_out *a = &x->o, *b = &y->o;
+    double w = fmax(rel_change(x->ut, y->ut, 3 * M), rel_change(x->ub, y->ub, 3 * M));
+    w = fmax(w, fmax(rel_change(x->Tg, y->Tg, 3 * M), rel_change(&a->w_rail, &b->w_rail, 1)));
+    w = fmax(w, fmax(rel_change(&a->top0[0], &b->top0[0], 1), rel_change(&a->top0[2], &b->top0[2], 1)));
+    w = fmax(w, fmax(rel_change(a->wp, b->wp, (size_t)b->nplate), rel_change(a->lam, b->lam, (size_t)b->nplate)));
+    w = fmax(w, fmax(rel_change(a->lam_x, b->lam_x, (size_t)b->nrail), rel_change(a->lam_y, b->lam_y, (size_t)b->nrail)));
+    return fmax(w, fmax(rel_change(&a->rail_x, &b->rail_x, 1), rel_change(&a->rail_y, &b->rail_y, 1)));
+}
+
+/* The condensed solve against the whole system's at every q and case: the
+ * same outputs to round-off, each solution's backward error on the whole
+ * system under PV_COUPLE_BERR_MAX; the weak and literal forms (KT != 0) do
+ * not condense. */
+static void test_condensed(const kernels *k, pv_track_kind kind, pv_sleeper_form form, const char *name)
+{
+    pv_err e = {0};
+    pv_embankment E;
+    make_embankment(&E, M, kind, form);
+    pv_couple_plan *p = pv_couple_plan_new(&E, MK, &e);
+    int rc = p ? 0 : -1, condensed = 0, solved = 0;
+    double worst = 0, berr = 0;
+    for (int i = 0; i < NQ && !rc; i++)
+        for (int h = 0; h < 2 && !rc; h++) {
+            result rc1, rw;
+            result_init(&rc1);
+            result_init(&rw);
+            double w = k->q[i] * k->V;
+            pv_couple_plan_condense(p, 1);
+            rc = pv_couple_solve_plan(p, k->q[i], w, k->C[i][h], &rc1.o, &e);
+            pv_couple_stats st = pv_couple_plan_stats(p);
+            condensed += st.condensed && !st.fell_back;
+            berr = fmax(berr, st.berr);
+            pv_couple_plan_condense(p, 0);
+            if (!rc) rc = pv_couple_solve_plan(p, k->q[i], w, k->C[i][h], &rw.o, &e);
+            if (!rc) worst = fmax(worst, outputs_change(&rc1, &rw));
+            solved += !rc;
+        }
+    int want = form == PV_SLEEPER_MORTAR || kind != PV_TRACK_FULL ? solved : 0;
+    printf("# condensed against whole (%s): %d of %d solves condensed, largest change %.3g, backward error %.3g\n",
+           name, condensed, solved, worst, berr);
+    char cn[80];
+    snprintf(cn, sizeof cn, "condensed-equals-whole-%s", name);
+    CHECK(cn, rc == 0 && solved == 2 * NQ && condensed == want && worst < 1e-12 && berr <= PV_COUPLE_BERR_MAX,
+          "%d of %d condensed (want %d), change %.3g, backward error %.3g %s", condensed, solved, want, worst, berr,
+          rc ? e.msg : "");
+    pv_couple_plan_free(p);
+}
+
 /* A compliance C (1 mode) that holds the base by c0 in x and z. */
 static void base_support(double complex C[9], double c0)
 {
@@ -143,8 +208,9 @@ static void test_singular(pv_track_kind kind, pv_sleeper_form form, const char *
     base_support(C, 1e300);
     int rc = p ? pv_couple_solve_plan(p, 0.0, 0.0, C, &r.o, &e) : 0;
     char cn[80];
+    pv_couple_stats st = p ? pv_couple_plan_stats(p) : (pv_couple_stats){0};
     snprintf(cn, sizeof cn, "floating-embankment-fails-at-factor-%s", name);
-    CHECK(cn, p && rc == -1 && e.cls == PV_ERR_RUNTIME && strstr(e.msg, "q=0,") && strstr(e.msg, "factor") &&
+    CHECK(cn, p && rc == -1 && st.fell_back == (form == PV_SLEEPER_MORTAR || kind != PV_TRACK_FULL) && e.cls == PV_ERR_RUNTIME && strstr(e.msg, "q=0,") && strstr(e.msg, "factor") &&
                   strstr(e.msg, "zgetrf info") && strstr(e.msg, "singular"),
           "rc %d: %s", rc, e.msg);
     base_support(C, 1e-9);
@@ -278,6 +344,10 @@ int main(void)
         test_reuse(&k, PV_TRACK_FULL, PV_SLEEPER_LITERAL, "literal");
         test_reuse(&k, PV_TRACK_NONE, PV_SLEEPER_MORTAR, "track-none");
         test_reuse(&k, PV_TRACK_STRIP, PV_SLEEPER_MORTAR, "track-strip");
+        test_condensed(&k, PV_TRACK_FULL, PV_SLEEPER_MORTAR, "mortar");
+        test_condensed(&k, PV_TRACK_NONE, PV_SLEEPER_MORTAR, "track-none");
+        test_condensed(&k, PV_TRACK_STRIP, PV_SLEEPER_MORTAR, "track-strip");
+        test_condensed(&k, PV_TRACK_FULL, PV_SLEEPER_WEAK, "weak");
         test_nan(&k);
         test_tail_nodes(&k);
     }
