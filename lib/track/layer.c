@@ -250,58 +250,53 @@ static double complex expdiff(const ctx *c, double x)
 
 /* ---- basis columns ---------------------------------------------------- */
 
-/* u_r^(n), u_z^(n) (n = 0..3) of the two columns of part `part` in `basis`
- * at zeta. Column 0 is S^_s (symmetric) or P^_s (antisymmetric). */
-static void columns(const ctx *c, int part, int basis, double zeta, double complex ur[2][4],
-                    double complex uz[2][4])
+/* Column 1 of part `part` in the PLAIN basis: P_c (symmetric) or S_c. */
+static void column_plain(const ctx *c, int part, double zeta, double complex ur[4], double complex uz[4])
 {
     double complex ik = c->ik, Cd[5], Sd[5], cc, ss;
-    double h = c->h;
-    if (part == 0) {
-        own_cs(c->gs, zeta, h, &cc, &ss);
-        derivs(cc, ss, c->gs2, Cd, Sd);
-        for (int n = 0; n < 4; n++) ur[0][n] = -Sd[n + 1], uz[0][n] = ik * Sd[n];
-    } else {
-        own_cs(c->gp, zeta, h, &cc, &ss);
+    if (part == 0) { /* P_c */
+        own_cs(c->gp, zeta, c->h, &cc, &ss);
         derivs(cc, ss, c->gp2, Cd, Sd);
-        for (int n = 0; n < 4; n++) ur[0][n] = ik * Sd[n], uz[0][n] = Sd[n + 1];
+        for (int n = 0; n < 4; n++) ur[n] = ik * Cd[n], uz[n] = Cd[n + 1];
+    } else { /* S_c */
+        own_cs(c->gs, zeta, c->h, &cc, &ss);
+        derivs(cc, ss, c->gs2, Cd, Sd);
+        for (int n = 0; n < 4; n++) ur[n] = -Cd[n + 1], uz[n] = ik * Cd[n];
     }
-    if (basis == BASIS_PLAIN) {
-        if (part == 0) { /* P_c */
-            own_cs(c->gp, zeta, h, &cc, &ss);
-            derivs(cc, ss, c->gp2, Cd, Sd);
-            for (int n = 0; n < 4; n++) ur[1][n] = ik * Cd[n], uz[1][n] = Cd[n + 1];
-        } else { /* S_c */
-            own_cs(c->gs, zeta, h, &cc, &ss);
-            derivs(cc, ss, c->gs2, Cd, Sd);
-            for (int n = 0; n < 4; n++) ur[1][n] = -Cd[n + 1], uz[1][n] = ik * Cd[n];
-        }
-        return;
+}
+
+/* Column 1 in the DD basis: D1 = (P_c + i k S_s)/Delta or D2 = (S_c - i k P_s)/Delta. */
+static void column_dd(const ctx *c, int part, double zeta, double complex ur[4], double complex uz[4])
+{
+    double complex ik = c->ik;
+    double complex Cp = ccosh(c->gp * zeta), Sp = zeta * sinhc(c->gp * zeta);
+    double complex Cs = ccosh(c->gs * zeta), Ss = zeta * sinhc(c->gs * zeta);
+    double complex DC, DS, gp2 = c->gp2, gs2 = c->gs2, gp4 = gp2 * gp2, gps = gp2 + gs2;
+    double b1 = c->b1;
+    divdiff(c, zeta, &DC, &DS);
+    /* DD[C^(n)]: divided differences of the derivatives of cosh */
+    double complex DDC[4] = {DC, gp2 * DS + Ss, gp2 * DC + Cs, gp4 * DS + gps * Ss};
+    if (part == 0) { /* D1 = (P_c + i k S_s)/Delta */
+        double complex c1 = gp2 - b1 * gs2;
+        for (int n = 0; n < 4; n++) ur[n] = ik * DDC[n];
+        uz[0] = gp2 * DS - b1 * Ss;
+        uz[1] = gp2 * DC - b1 * Cs;
+        uz[2] = gp4 * DS + c1 * Ss;
+        uz[3] = gp4 * DC + c1 * Cs;
+    } else { /* D2 = (S_c - i k P_s)/Delta */
+        ur[0] = gp2 * DS + Ss + b1 * Sp;
+        ur[1] = gp2 * DC + Cs + b1 * Cp;
+        ur[2] = gp4 * DS + gps * Ss + b1 * gp2 * Sp;
+        ur[3] = gp4 * DC + gps * Cs + b1 * gp2 * Cp;
+        for (int n = 0; n < 4; n++) uz[n] = -ik * DDC[n];
     }
-    if (basis == BASIS_DD) {
-        double complex Cp = ccosh(c->gp * zeta), Sp = zeta * sinhc(c->gp * zeta);
-        double complex Cs = ccosh(c->gs * zeta), Ss = zeta * sinhc(c->gs * zeta);
-        double complex DC, DS, gp2 = c->gp2, gs2 = c->gs2, gp4 = gp2 * gp2, gps = gp2 + gs2;
-        double b1 = c->b1;
-        divdiff(c, zeta, &DC, &DS);
-        /* DD[C^(n)]: divided differences of the derivatives of cosh */
-        double complex DDC[4] = {DC, gp2 * DS + Ss, gp2 * DC + Cs, gp4 * DS + gps * Ss};
-        if (part == 0) { /* D1 = (P_c + i k S_s)/Delta */
-            double complex c1 = gp2 - b1 * gs2;
-            for (int n = 0; n < 4; n++) ur[1][n] = ik * DDC[n];
-            uz[1][0] = gp2 * DS - b1 * Ss;
-            uz[1][1] = gp2 * DC - b1 * Cs;
-            uz[1][2] = gp4 * DS + c1 * Ss;
-            uz[1][3] = gp4 * DC + c1 * Cs;
-        } else { /* D2 = (S_c - i k P_s)/Delta */
-            ur[1][0] = gp2 * DS + Ss + b1 * Sp;
-            ur[1][1] = gp2 * DC + Cs + b1 * Cp;
-            ur[1][2] = gp4 * DS + gps * Ss + b1 * gp2 * Sp;
-            ur[1][3] = gp4 * DC + gps * Cs + b1 * gp2 * Cp;
-            for (int n = 0; n < 4; n++) uz[1][n] = -ik * DDC[n];
-        }
-        return;
-    }
+}
+
+/* Column 1 in the FACE basis: D1', D2' (below). */
+static void column_face(const ctx *c, int part, double zeta, double complex ur[4], double complex uz[4])
+{
+    double complex ik = c->ik;
+    double h = c->h;
     /* FACE, divided by Delta: atoms exp(g a), exp(g b), a = zeta - h, b = -(zeta + h)
      * (both <= 0), and ED = (exp(gp x) - exp(gs x))/Delta. Every coefficient of
      * gp^n - gs^n, gp^(n+1) - k^2 gs^(n-1), ... is rewritten so that it is a
@@ -323,17 +318,37 @@ static void columns(const ctx *c, int part, int basis, double zeta, double compl
             /* (gp^(n+1) - k^2 gs^(n-1))/Delta */
             double complex om[4] = {c->R1 / gs, -b1, k2 / sg - b1 * gp, k2 * c->b3 + b1 * kp2};
             double complex Wa = gpn[n + 1] * EDa + om[n] * Esa, Wb = gpn[n + 1] * EDb + om[n] * Esb;
-            ur[1][n] = ik * Cdiff;
-            uz[1][n] = 0.5 * (Wa - sgn * Wb);
+            ur[n] = ik * Cdiff;
+            uz[n] = 0.5 * (Wa - sgn * Wb);
         } else { /* D2' = (S^_c - i k P^_s)/Delta */
             /* (k^2 gp^(n-1) - gs^(n+1))/Delta */
             double complex gpm1[4] = {1.0 / gp, 1.0, gp, c->gp2};
             double complex nu[4] = {-c->R1 / gp, b2, k2 / sg + b2 * gs, k2 * c->b4 - b2 * ks2};
             double complex Va = k2 * gpm1[n] * EDa + nu[n] * Esa, Vb = k2 * gpm1[n] * EDb + nu[n] * Esb;
-            ur[1][n] = 0.5 * (Va - sgn * Vb);
-            uz[1][n] = -ik * Cdiff;
+            ur[n] = 0.5 * (Va - sgn * Vb);
+            uz[n] = -ik * Cdiff;
         }
     }
+}
+
+/* u_r^(n), u_z^(n) (n = 0..3) of the two columns of part `part` in `basis`
+ * at zeta. Column 0 is S^_s (symmetric) or P^_s (antisymmetric). */
+static void columns(const ctx *c, int part, int basis, double zeta, double complex ur[2][4],
+                    double complex uz[2][4])
+{
+    double complex ik = c->ik, Cd[5], Sd[5], cc, ss;
+    if (part == 0) {
+        own_cs(c->gs, zeta, c->h, &cc, &ss);
+        derivs(cc, ss, c->gs2, Cd, Sd);
+        for (int n = 0; n < 4; n++) ur[0][n] = -Sd[n + 1], uz[0][n] = ik * Sd[n];
+    } else {
+        own_cs(c->gp, zeta, c->h, &cc, &ss);
+        derivs(cc, ss, c->gp2, Cd, Sd);
+        for (int n = 0; n < 4; n++) ur[0][n] = ik * Sd[n], uz[0][n] = Sd[n + 1];
+    }
+    if (basis == BASIS_PLAIN) column_plain(c, part, zeta, ur[1], uz[1]);
+    else if (basis == BASIS_DD) column_dd(c, part, zeta, ur[1], uz[1]);
+    else column_face(c, part, zeta, ur[1], uz[1]);
 }
 
 /* s_rz^(n), s_zz^(n) from the displacement derivatives (n <= 2). */
@@ -347,6 +362,59 @@ static void stresses(const ctx *c, const double complex ur[4], const double comp
 static double colnorm(double complex a, double complex b) { return pv_cabs1(a) + pv_cabs1(b); }
 
 /* ---- set-up ----------------------------------------------------------- */
+
+/* A P-SV part: the best-conditioned applicable basis, its face matrices
+ * solved (Uinv, Kp). */
+static int part_face(ctx *c, int part, double omega, pv_err *err)
+{
+    double h = c->h;
+    double best = -1.0;
+    double complex U[2][2] = {{0}}, T[2][2] = {{0}};
+    for (int basis = 0; basis < 3; basis++) {
+        if ((basis == BASIS_DD && !c->dd_ok) || (basis == BASIS_FACE && !c->face_ok)) continue;
+        double complex ur[2][4], uz[2][4];
+        columns(c, part, basis, h, ur, uz);
+        double complex det = ur[0][0] * uz[1][0] - ur[1][0] * uz[0][0];
+        double r = pv_cabs1(det) / (colnorm(ur[0][0], uz[0][0]) * colnorm(ur[1][0], uz[1][0]));
+        if (!(r > best)) continue; /* also skips NaN (0/0 at k = w = 0) */
+        best = r;
+        c->basis[part] = basis;
+        for (int j = 0; j < 2; j++) {
+            U[0][j] = ur[j][0];
+            U[1][j] = uz[j][0];
+            stresses(c, ur[j], uz[j], 0, &T[0][j], &T[1][j]);
+        }
+    }
+    double complex det = U[0][0] * U[1][1] - U[0][1] * U[1][0];
+    if (!(best > 0) || det == 0 || !isfinite(creal(det)) || !isfinite(cimag(det)))
+        return pv_fail(err, PV_ERR_RUNTIME,
+                       "layer: singular face system at k=%g, w=%g (clamped-layer resonance)", c->k,
+                       omega);
+    double complex (*Ui)[2] = c->Uinv[part];
+    Ui[0][0] = U[1][1] / det, Ui[0][1] = -U[0][1] / det;
+    Ui[1][0] = -U[1][0] / det, Ui[1][1] = U[0][0] / det;
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++) c->Kp[part][i][j] = T[i][0] * Ui[0][j] + T[i][1] * Ui[1][j];
+    return 0;
+}
+
+/* SH: symmetric u_theta = C^_s, antisymmetric u_theta = S^_s. */
+static int sh_face(ctx *c, double omega, pv_err *err)
+{
+    double h = c->h;
+    double complex cc, ss, Cd[5], Sd[5];
+    own_cs(c->gs, h, h, &cc, &ss);
+    derivs(cc, ss, c->gs2, Cd, Sd);
+    c->shf[0] = cc;
+    c->shf[1] = ss;
+    if (cc == 0 || ss == 0)
+        return pv_fail(err, PV_ERR_RUNTIME,
+                       "layer: singular SH face system at k=%g, w=%g (clamped-layer resonance)",
+                       c->k, omega);
+    c->Ksh[0] = c->mu * Cd[1] / cc;
+    c->Ksh[1] = c->mu * Sd[1] / ss;
+    return 0;
+}
 
 static int ctx_init(ctx *c, const pv_layer *L, double q, double pm, double omega, pv_err *err)
 {
@@ -386,52 +454,10 @@ static int ctx_init(ctx *c, const pv_layer *L, double q, double pm, double omega
         /* gp gs - k^2 = (kp^2 ks^2 - k^2 (kp^2 + ks^2))/(gp gs + k^2), over Delta */
         c->R1 = (c->b1 * c->ks2 - c->k2 * (2.0 * c->b1 + 1.0)) / (pg + c->k2);
     }
-
-    /* P-SV parts: choose the best-conditioned applicable basis, solve the face. */
-    for (int part = 0; part < 2; part++) {
-        double best = -1.0;
-        double complex U[2][2] = {{0}}, T[2][2] = {{0}};
-        for (int basis = 0; basis < 3; basis++) {
-            if ((basis == BASIS_DD && !c->dd_ok) || (basis == BASIS_FACE && !c->face_ok)) continue;
-            double complex ur[2][4], uz[2][4];
-            columns(c, part, basis, h, ur, uz);
-            double complex det = ur[0][0] * uz[1][0] - ur[1][0] * uz[0][0];
-            double r = pv_cabs1(det) / (colnorm(ur[0][0], uz[0][0]) * colnorm(ur[1][0], uz[1][0]));
-            if (!(r > best)) continue; /* also skips NaN (0/0 at k = w = 0) */
-            best = r;
-            c->basis[part] = basis;
-            for (int j = 0; j < 2; j++) {
-                U[0][j] = ur[j][0];
-                U[1][j] = uz[j][0];
-                stresses(c, ur[j], uz[j], 0, &T[0][j], &T[1][j]);
-            }
-        }
-        double complex det = U[0][0] * U[1][1] - U[0][1] * U[1][0];
-        if (!(best > 0) || det == 0 || !isfinite(creal(det)) || !isfinite(cimag(det)))
-            return pv_fail(err, PV_ERR_RUNTIME,
-                           "layer: singular face system at k=%g, w=%g (clamped-layer resonance)", c->k,
-                           omega);
-        double complex (*Ui)[2] = c->Uinv[part];
-        Ui[0][0] = U[1][1] / det, Ui[0][1] = -U[0][1] / det;
-        Ui[1][0] = -U[1][0] / det, Ui[1][1] = U[0][0] / det;
-        for (int i = 0; i < 2; i++)
-            for (int j = 0; j < 2; j++) c->Kp[part][i][j] = T[i][0] * Ui[0][j] + T[i][1] * Ui[1][j];
-    }
-    /* SH: symmetric u_theta = C^_s, antisymmetric u_theta = S^_s. */
-    {
-        double complex cc, ss, Cd[5], Sd[5];
-        own_cs(c->gs, h, h, &cc, &ss);
-        derivs(cc, ss, c->gs2, Cd, Sd);
-        c->shf[0] = cc;
-        c->shf[1] = ss;
-        if (cc == 0 || ss == 0)
-            return pv_fail(err, PV_ERR_RUNTIME,
-                           "layer: singular SH face system at k=%g, w=%g (clamped-layer resonance)",
-                           c->k, omega);
-        c->Ksh[0] = c->mu * Cd[1] / cc;
-        c->Ksh[1] = c->mu * Sd[1] / ss;
-    }
-    return 0;
+    /* P-SV parts: the best-conditioned applicable basis each; then SH */
+    for (int part = 0; part < 2; part++)
+        if (part_face(c, part, omega, err)) return -1;
+    return sh_face(c, omega, err);
 }
 
 /* Mode components = M rotated components, M = diag(1, i, 1) Rot. */
