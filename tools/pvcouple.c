@@ -42,6 +42,8 @@ static const pv_param params[] = {
     {"h_s", PV_P_DOUBLE, "0.233", PV_U_LENGTH, 1e-6, 10, NULL, "sleeper height"},
     {"check", PV_P_BOOL, "y", PV_U_NONE, 1, 0, NULL,
      "also solve with half the modes (components ux.half .. pf.half): pvifft's error.modes"},
+    {"extrapolate", PV_P_BOOL, "n", PV_U_NONE, 1, 0, NULL,
+     "Richardson in 1/M: write 2 x(M) - x(M/2), and the .half components likewise from M/2 and M/4"},
     {"threads", PV_P_INT, "2", PV_U_NONE, 1, 64, NULL, "worker threads over q (each with its own plans)"},
     {"rcond_warn", PV_P_DOUBLE, "1e-13", PV_U_NONE, 0, 1, NULL, "warn when the system's condition estimate falls below"},
 };
@@ -141,7 +143,10 @@ typedef struct {
     pv_receiver *rc0;
     int Mk;
     size_t nr, nh;
-    int Mc;    /* the check's modes (half); 0: no check */
+    int Mc;    /* the half modes' solve (the check, the extrapolation); 0: none */
+    int check; /* .half components written */
+    int extra; /* Richardson in 1/M: x = 2 x(M) - x(M/2), and .half from M/2 and M/4 */
+    int Mq;    /* the quarter modes' solve (extrapolated .half); 0: none */
     int nth;   /* workers */
     struct worker *wk;
     pv_writer *wr;
@@ -154,36 +159,47 @@ typedef struct {
  * payload and diagnostics out. */
 typedef struct worker {
     stream *S;
-    pv_couple_plan *plan, *check;
+    pv_couple_plan *plan, *check, *quarter;
     double complex *ut, *ub, *Tg, *T;
+    double complex *lo; /* extrapolation: a coarser solve's components (receivers x 4) */
     pv_frame fc, fr;
     pv_qframe qf;
     pv_frame fo;
     double fz[PV_HYD_COUNT], rcq[PV_HYD_COUNT];
 } worker;
 
-static void worker_init(worker *w, stream *S, int check)
+/* A plan for M modes of the stream's embankment (NULL for M = 0). */
+static pv_couple_plan *plan_for(const stream *S, int M)
 {
     pv_err err = {0};
+    pv_embankment Ec = S->E;
+    Ec.M = M;
+    pv_couple_plan *p = M ? pv_couple_plan_new(&Ec, S->Mk, &err) : NULL;
+    if (M && !p) pv_tool_die(&tool, &err);
+    return p;
+}
+
+static void worker_init(worker *w, stream *S)
+{
     memset(w, 0, sizeof *w);
     w->S = S;
-    if (!(w->plan = pv_couple_plan_new(&S->E, S->Mk, &err))) pv_tool_die(&tool, &err);
-    if (check) {
-        pv_embankment Ec = S->E;
-        Ec.M = S->Mc;
-        if (!(w->check = pv_couple_plan_new(&Ec, S->Mk, &err))) pv_tool_die(&tool, &err);
-    }
+    w->plan = plan_for(S, S->E.M);
+    w->check = plan_for(S, S->Mc);
+    w->quarter = plan_for(S, S->Mq);
     size_t n3 = 3 * (size_t)S->E.M, Nk = 3 * (size_t)S->Mk;
     w->ut = pv_tool_alloc(&tool, n3, sizeof *w->ut);
     w->ub = pv_tool_alloc(&tool, n3, sizeof *w->ub);
     w->Tg = pv_tool_alloc(&tool, Nk, sizeof *w->Tg);
     w->T = pv_tool_alloc(&tool, Nk, sizeof *w->T);
+    if (S->extra) w->lo = pv_tool_alloc(&tool, 4 * (S->nr + 2), sizeof *w->lo);
 }
 
 static void worker_free(worker *w)
 {
     pv_couple_plan_free(w->plan);
     pv_couple_plan_free(w->check);
+    pv_couple_plan_free(w->quarter);
+    free(w->lo);
     free(w->ut);
     free(w->ub);
     free(w->Tg);
@@ -207,10 +223,17 @@ static void start_stream(stream *S, const pv_args *a, const pv_ground_case *gc, 
     if (S->E.M > S->Mk)
         pv_tool_fail(&tool, PV_ERR_USAGE, "modes=%d exceeds the kernel stream's %d modes", S->E.M, S->Mk);
     /* the mode check: the same solve on the first M/2 modes (M >= 4) */
-    S->Mc = pv_get_bool(a, "check") && S->E.M / 2 >= 2 ? S->E.M / 2 : 0;
+    S->extra = pv_get_bool(a, "extrapolate");
+    S->check = pv_get_bool(a, "check") && S->E.M / 2 >= 2;
+    if (S->extra && S->E.M / (pv_get_bool(a, "check") ? 4 : 2) < 2)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "extrapolate=y with %d modes: needs M/%d >= 2 modes (modes >= %d%s)", S->E.M,
+                     pv_get_bool(a, "check") ? 4 : 2, pv_get_bool(a, "check") ? 8 : 4,
+                     pv_get_bool(a, "check") ? ", or check=n" : "");
+    S->Mc = S->check || S->extra ? S->E.M / 2 : 0;
+    S->Mq = S->check && S->extra ? S->E.M / 4 : 0;
     S->nth = (int)pv_get_int(a, "threads");
     S->wk = pv_tool_alloc(&tool, (size_t)S->nth, sizeof *S->wk);
-    for (int t = 0; t < S->nth; t++) worker_init(&S->wk[t], S, S->Mc > 0);
+    for (int t = 0; t < S->nth; t++) worker_init(&S->wk[t], S);
     pv_tool_refuse_terminal_output(&tool);
     S->wr = pv_writer_new(stdout, "<stdout>", 0);
     if (!S->wr) pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
@@ -265,7 +288,15 @@ static void solve_case(worker *W, pv_couple_plan *plan, int M, double q, double 
 
 /* Components per receiver: ux uy uz pf, and with the mode check the same
  * from the solve with half the modes (ux.half ... pf.half). */
-static size_t ncomp(const stream *S) { return S->Mc ? 8 : 4; }
+static size_t ncomp(const stream *S) { return S->check ? 8 : 4; }
+
+/* Richardson in 1/M: x = 2 x - lo over the receivers' four components at
+ * out (stride) from a solve with half the modes in lo (stride 4). */
+static void richardson(const stream *S, double complex *out, size_t stride, const double complex *lo)
+{
+    for (size_t r = 0; r < S->nr + 2; r++)
+        for (int i = 0; i < 4; i++) out[r * stride + (size_t)i] = 2 * out[r * stride + (size_t)i] - lo[r * 4 + (size_t)i];
+}
 
 /* Solves every hydraulic case of the worker's q: the receivers, the rail and
  * the top into its frame's payload; the force reaching the ground and the
@@ -279,11 +310,23 @@ static void *solve_q(void *arg)
     size_t nrec = S->nr + 2, nc = ncomp(S);
     for (size_t h = 0; h < S->nh; h++) {
         pv_couple_out co;
-        solve_case(W, W->plan, S->E.M, q, w, &W->fc, &W->fr, h, out + h * nrec * nc, nc, &co);
+        double complex *oh = out + h * nrec * nc;
+        solve_case(W, W->plan, S->E.M, q, w, &W->fc, &W->fr, h, oh, nc, &co);
         W->fz[h] = creal(co.Fz_ground);
         W->rcq[h] = co.rcond;
-        if (W->check) /* the .half components, beside */
-            solve_case(W, W->check, S->Mc, q, w, &W->fc, &W->fr, h, out + h * nrec * nc + 4, nc, &co);
+        if (S->extra) { /* the M/2 solve extrapolates M's, and M/4 M/2's */
+            memset(W->lo, 0, 4 * nrec * sizeof *W->lo);
+            solve_case(W, W->check, S->Mc, q, w, &W->fc, &W->fr, h, W->lo, 4, &co);
+            if (S->check) {
+                for (size_t r = 0; r < nrec; r++) memcpy(oh + r * nc + 4, W->lo + r * 4, 4 * sizeof *oh);
+                richardson(S, oh, nc, W->lo);
+                memset(W->lo, 0, 4 * nrec * sizeof *W->lo);
+                solve_case(W, W->quarter, S->Mq, q, w, &W->fc, &W->fr, h, W->lo, 4, &co);
+                richardson(S, oh + 4, nc, W->lo);
+            } else
+                richardson(S, oh, nc, W->lo);
+        } else if (S->check) /* the .half components, beside */
+            solve_case(W, W->check, S->Mc, q, w, &W->fc, &W->fr, h, oh + 4, nc, &co);
     }
     return NULL;
 }
@@ -339,8 +382,10 @@ static void put_meta(const stream *S, const pv_frame *fc, const double *fz, cons
      * newton of axle load, and the condition estimate of the solve */
     pv_meta_put_list(&fo->meta, "couple.fz_ground", fz, S->nh);
     pv_meta_put_list(&fo->meta, "couple.rcond", rcq, S->nh);
-    if (S->Mc) /* the .half components: pvifft's error.modes (docs/ACCURACY.md) */
+    if (S->check) /* the .half components: pvifft's error.modes (docs/ACCURACY.md) */
         pv_meta_set(&fo->meta, PV_KEY_HALF_MODES, "%d", S->Mc);
+    if (S->extra) /* x = 2 x(M) - x(M/2), the .half components 2 x(M/2) - x(M/4) */
+        pv_meta_set(&fo->meta, "couple.extrapolate", "richardson");
     pv_meta_set(&fo->meta, "track", "%s", (const char *[]){"full", "none", "strip"}[E->track.kind]);
     pv_meta_set(&fo->meta, "track.sleeper", "%s", (const char *[]){"weak", "literal", "mortar"}[E->track.sleeper]);
     if (E->track.kind == PV_TRACK_FULL && E->track.sleeper == PV_SLEEPER_MORTAR) {

@@ -41,7 +41,7 @@ static void make_setup(setup *S, int M, pv_track_kind kind, pv_sleeper_form form
 }
 
 typedef struct {
-    double complex *C, *R, ut[192], ub[192], Tg[192], rec[3][4];
+    double complex *C, *R, ut[384], ub[384], Tg[384], rec[3][4];
     pv_couple_out o;
 } result;
 
@@ -401,6 +401,20 @@ static void test_thin_embankment_mortar(void)
     CHECK("thin-embankment-mortar-centre-ground-equals-direct", rc == 0 && d0 < 5e-3, "rel diff %.3g", d0);
     CHECK("thin-embankment-mortar-tractions-equal-direct", rc == 0 && dl < 2e-3 && dx < 2e-3,
           "rel diff plate l_1 %.3g, rail foot U_R %.3g", dl, dx);
+    /* Richardson in 1/M (pvcouple extrapolate=y): 2 x(32) - x(16) against the same direct solution */
+    setup S16;
+    result r16;
+    make_setup(&S16, 16, PV_TRACK_FULL, PV_SLEEPER_MORTAR);
+    S16.E.layer.d = 1e-5;
+    int rc16 = solve_at(&S16, q, &r16, &e);
+    (void)rc16;
+    double complex x_rail = 2 * r.o.w_rail - r16.o.w_rail, x6 = 2 * r.rec[1][PV_UZ] - r16.rec[1][PV_UZ];
+    double complex x0 = 2 * r.rec[0][PV_UZ] - r16.rec[0][PV_UZ];
+    double e_rail = cabs(x_rail - rail) / cabs(rail), e6 = cabs(x6 - u[1]) / cabs(u[1]), e0 = cabs(x0 - u[0]) / cabs(u[0]);
+    double d16 = cabs(r16.o.w_rail - rail) / cabs(rail), d16_6 = cabs(r16.rec[1][PV_UZ] - u[1]) / cabs(u[1]);
+    printf("# thin embankment, mortar: rel diff from direct at M=16, 32, extrapolated 2 x(32) - x(16): "
+           "rail %.2g %.2g %.2g, ground y=6 %.2g %.2g %.2g, y=0 %.2g\n", d16, d_rail, e_rail, d16_6, d6, e6, e0);
+    done(&r16);
     done(&r);
     /* the weak form of the same track, for comparison (the direct solution
      * is the mortar's; the weak form converges to it slowly) */
@@ -600,6 +614,52 @@ static void test_rail_beam_limit(void)
     }
 }
 
+/* Richardson in 1/M (pvcouple extrapolate=y): on the paper-stiff embankment
+ * (Figure 5's) the mortar form is in its 1/M regime (the changes 16 -> 32 ->
+ * 64 -> 128 halve), so 2 x(M) - x(M/2) converges faster: its changes from M
+ * to 2M are at most a quarter of the plain ones' at the rail, the ground on
+ * the centre line and at 6 m (q = 0.5, 1). */
+static void test_mode_richardson(void)
+{
+    static const int Ms[4] = {16, 32, 64, 128};
+    static const double qs[2] = {0.5, 1.0};
+    pv_err e = {0};
+    int ok = 1;
+    double worst_plain = 0, worst_ratio = 0, lo_half = 1, hi_half = 0;
+    for (int iq = 0; iq < 2 && ok; iq++) {
+        double complex x[4][3];
+        for (int i = 0; i < 4 && ok; i++) {
+            setup S;
+            result r;
+            make_setup(&S, Ms[i], PV_TRACK_FULL, PV_SLEEPER_MORTAR);
+            S.E.layer.mu = 54e6, S.E.layer.lambda = 81e6; /* paper-stiff */
+            S.gc.proj.accuracy = 1;
+            ok = solve_at(&S, qs[iq], &r, &e) == 0;
+            x[i][0] = r.o.w_rail, x[i][1] = r.rec[0][PV_UZ], x[i][2] = r.rec[1][PV_UZ];
+            done(&r);
+        }
+        for (int k = 0; k < 3 && ok; k++) {
+            double d[3], dr[2], sz = cabs(x[3][k]);
+            for (int i = 0; i < 3; i++) d[i] = cabs(x[i + 1][k] - x[i][k]) / sz;
+            for (int i = 0; i < 2; i++) /* R(M) = 2 x(M) - x(M/2), M = 32, 64 and 64, 128 */
+                dr[i] = cabs((2 * x[i + 2][k] - x[i + 1][k]) - (2 * x[i + 1][k] - x[i][k])) / sz;
+            for (int i = 1; i < 3; i++) {
+                lo_half = fmin(lo_half, d[i] / d[i - 1]);
+                hi_half = fmax(hi_half, d[i] / d[i - 1]);
+            }
+            worst_ratio = fmax(worst_ratio, fmax(dr[0] / d[1], dr[1] / d[2]));
+            worst_plain = fmax(worst_plain, d[2]);
+        }
+    }
+    printf("# Richardson, paper-stiff, q = 0.5, 1: plain changes per doubling fall by %.2f..%.2f (1/M: 0.5); "
+           "extrapolated changes at most %.2f of the plain ones (largest plain change 64 -> 128: %.2g)\n",
+           lo_half, hi_half, worst_ratio, worst_plain);
+    CHECK("mortar-modes-in-1/M-regime", ok && lo_half > 0.4 && hi_half < 0.62, "ratios %.3g..%.3g: %s", lo_half,
+          hi_half, ok ? "" : e.msg);
+    CHECK("mortar-richardson-converges-faster", ok && worst_ratio < 0.25, "extrapolated/plain change %.3g",
+          worst_ratio);
+}
+
 int main(void)
 {
     PVT_SUITE("couple");
@@ -610,6 +670,7 @@ int main(void)
     test_symmetry();
     test_mode_convergence();
     test_mode_convergence_mortar();
+    test_mode_richardson();
     test_mortar_functions();
     test_rail_beam_limit();
     PVT_END();
