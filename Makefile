@@ -145,7 +145,7 @@ check-sanitize:
 	@tests/check.sh build/asan
 
 bench: all $(BENCHES)
-	@tests/bench/run.sh $(B)
+	@BASE='$(BASE)' PAIRS='$(PAIRS)' tests/bench/run.sh $(B)
 
 demo: all
 	@$(MAKE) --no-print-directory -f pipelines/demo.mk

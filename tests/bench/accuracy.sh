@@ -9,8 +9,9 @@
 . "$(dirname "$0")/lib.sh"
 
 # run KERNEL-ARGS: the permeable peak (mm/s) and the err column, into peak.txt
+# (pvcouple's own arguments in CPL, e.g. CPL=extrapolate=y)
 run() {
-    "$bin/pvkernel" y=0 hydraulic=permeable,impermeable "$@" | "$bin/pvcouple" embankment=paper-stiff |
+    "$bin/pvkernel" y=0 hydraulic=permeable,impermeable "$@" | "$bin/pvcouple" embankment=paper-stiff ${CPL:-} |
         "$bin/pvload" train=paper5 | "$bin/pvifft" components=vz warn=n > hist.pv
     "$bin/pvstat" measure=summary format=text hist.pv |
         awk '$1 == "vz" && $2 == "y0:z0" && $5 == "permeable" { printf "%.4f %.3g\n", 1000 * $7, $12 }' > peak.txt
@@ -38,14 +39,16 @@ done
 ref=$(echo "2 * $ref64 - $ref32" | bc -l) # the mortar form converges like 1/M
 printf '  extrapolated in 1/M: %.4f mm/s (the reference below)\n' "$ref"
 
-echo "accuracy against time from the defaults (speed=250km/h tol=...):"
-printf '  %-7s %5s %5s %9s %10s %10s %10s\n' tol modes nq "time [s]" "peak" "error" "estimate"
-for tol in 1e-2 5e-3 3e-3 1e-3; do
-    timed speed=250km/h tol=$tol
+echo "accuracy against time from the defaults (speed=250km/h tol=...; +R: pvcouple extrapolate=y):"
+printf '  %-20s %5s %5s %9s %10s %10s %10s\n' tol modes nq "time [s]" "peak" "error" "estimate"
+for c in "1e-2" "5e-3" "3e-3" "1e-3" "5e-3 +R" "3e-3 +R" "1e-3 modes=32 +R"; do
+    tol=${c%% *} more=${c#"$tol"} CPL=
+    case $more in *+R) CPL=extrapolate=y more=${more%+R} ;; esac
+    CPL=$CPL timed speed=250km/h tol=$tol $more
     read -r v est < peak.txt
     info=$("$bin/pvinfo" hist.pv | awk '/meta: footprint.modes=/ && !n++ { sub(/.*=/, ""); print }')
     nq=$("$bin/pvinfo" hist.pv | awk '/meta: q.count=/ && !n++ { sub(/.*=/, ""); print }')
-    printf '  %-7s %5s %5s %9.2f %10.3f %+9.2f%% %9.2f%%\n' "$tol" "$info" "$nq" "$sec" "$v" \
+    printf '  %-20s %5s %5s %9.2f %10.3f %+9.3f%% %9.2f%%\n' "$c" "$info" "$nq" "$sec" "$v" \
         "$(echo "100 * ($v - $ref) / $ref" | bc -l)" "$(echo "100 * $est" | bc -l)"
 done
 

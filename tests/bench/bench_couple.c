@@ -1,7 +1,9 @@
 /* Benchmark of pvcouple's solve per q and hydraulic case for 16/32/64 modes
  * (the default mortar form and sleeper=weak), against the kernel's time for
  * the same q (make bench; medians): with one plan reused over the q values,
- * as pvcouple does, and as a fresh pv_couple_solve (plan, solve, free). */
+ * as pvcouple does, and as a fresh pv_couple_solve (plan, solve, free); for
+ * the forms that condense (mortar) the condensed solve against the whole
+ * system's in alternated pairs. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -40,6 +42,20 @@ static int bench_form(const char *form, const pv_embankment *E, double q, double
     double mp = plan ? time_solves(E, plan, q, V, C, E->M, &o, &e) : -1;
     double mf = mp >= 0 ? time_solves(E, NULL, q, V, C, E->M, &o, &e) : -1;
     size_t n = plan ? pv_couple_plan_unknowns(plan) : 0;
+    if (plan && n < pv_couple_plan_size(plan)) { /* the condensed solve against the whole system's, alternated */
+        double tc[NRUN], tw[NRUN], r[NRUN];
+        for (int i = 0; i < NRUN && mp >= 0; i++) {
+            pv_couple_plan_condense(plan, 0);
+            tw[i] = time_solves(E, plan, q, V, C, E->M, &o, &e);
+            pv_couple_plan_condense(plan, 1);
+            tc[i] = time_solves(E, plan, q, V, C, E->M, &o, &e);
+            r[i] = tc[i] / tw[i];
+        }
+        printf("coupling M=%d %-6s: condensed %.2f ms, whole system %.2f ms per solve: condensed/whole = %.2f "
+               "(median of %d alternated pairs; LU %zu x %zu against %zu x %zu)\n", E->M, form,
+               1e3 * bench_median(tc, NRUN), 1e3 * bench_median(tw, NRUN), bench_median(r, NRUN), NRUN, n, n,
+               pv_couple_plan_size(plan), pv_couple_plan_size(plan));
+    }
     pv_couple_plan_free(plan);
     /* the LU alone on a system of the same size: its share and its rate */
     double complex *A = malloc(n * n * sizeof *A), *B = malloc(n * n * sizeof *B);

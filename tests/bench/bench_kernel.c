@@ -3,9 +3,11 @@
  * core, the time per q of the projected compliance for 16/32/64 modes split
  * into kernel evaluation and projection, and the projection's floating-point
  * rate against this core's peak (taken from /proc/cpuinfo: MHz x 32 double
- * flops per cycle with AVX-512 and two FMA pipes, x 16 with AVX2 + FMA). */
+ * flops per cycle with AVX-512 and two FMA pipes, x 16 with AVX2 + FMA).
+ * BENCH_ONLY=evals stops after the evaluations per second (tests/bench/ab.sh). */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include <cblas.h>
@@ -48,6 +50,7 @@ int main(void)
     double tk = time_points(&hf, q, nev, 1e-4, reps, &acc);
     printf("kernel: %.3g evaluations/s on one core (%.0f ns each; checksum %.3g)\n", 1 / tk, 1e9 * tk,
            cabs(acc));
+    if (getenv("BENCH_ONLY") && strcmp(getenv("BENCH_ONLY"), "evals") == 0) return 0; /* ab.sh's pairs */
 
     /* 1b. the layered site per point against the half-space (issue 12's
      * goal: five layers at most 3x), the paper soil split into 1 and 5
