@@ -25,7 +25,7 @@ CFLAGS   ?= $(OPT) -g
 # The library's layers, lowest first (docs/ARCHITECTURE.md): each folder of
 # lib/ is one archive, and a folder includes only from the layers that
 # tests/layers.sh allows it (make check fails on a wrong-way include).
-LAYERS      := base frames ground track load measure signal chain cli
+LAYERS      := base frames ground track load measure signal building chain cli
 PV_CPPFLAGS := -D_XOPEN_SOURCE=700 $(LAYERS:%=-Ilib/%) $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PV_CFLAGS   := -std=c11 -Wall -Wextra
 # Libraries by need: only the tools that do linear algebra link OpenBLAS and
@@ -33,8 +33,8 @@ PV_CFLAGS   := -std=c11 -Wall -Wextra
 LIBS_BASE   := $(shell pkg-config --libs zlib 2>/dev/null) -lm -lpthread
 LIBS_FFT    := $(shell pkg-config --libs fftw3 2>/dev/null)
 LIBS_LA     := $(shell pkg-config --libs lapacke openblas 2>/dev/null)
-LA_TOOLS    := pvkernel pvcouple pvdisp
-FFT_TOOLS   := pvifft pvstat pvassess pvrlevels pvrsample
+LA_TOOLS    := pvkernel pvcouple pvdisp pvbuild
+FFT_TOOLS   := pvifft pvstat pvassess pvrlevels pvrsample pvbuild
 PV_LDLIBS   := $(LIBS_LA) $(LIBS_FFT) $(LIBS_BASE)
 SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 PV_VARIANT_CFLAGS :=

@@ -16,6 +16,7 @@ declare -A allowed=(
     [load]="base frames load"
     [measure]="base frames measure"
     [signal]="base frames measure signal"
+    [building]="base frames ground measure building"
     [chain]="base frames ground track load measure signal chain"
     [cli]="base frames cli"
 )
@@ -50,7 +51,7 @@ check includes-were-read test "$n" -gt 50
 
 # The compiled physics: no reference to the command line or the tool runtime.
 arch=$(dirname "${PV_BIN:-$top/build/rel/bin}")/lib
-for l in ground track load measure signal frames base; do
+for l in ground track load measure signal building frames base; do
     a=$arch/libpv$l.a
     [ -f "$a" ] || { fail "archive-$l" "no $a"; continue; }
     u=$(nm -u "$a" 2>/dev/null | awk '{ print $NF }' | grep -E '^pv_(tool|args|usage|get_)' | sort -u | tr '\n' ' ')

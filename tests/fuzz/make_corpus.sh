@@ -12,7 +12,7 @@ c=$top/tests/fuzz/corpus
 PATH=$top/bin:$PATH
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-mkdir -p "$c"/{frame,args,train,meta,select,set,site,timetable,roughness}
+mkdir -p "$c"/{frame,args,train,meta,select,set,site,timetable,roughness,building}
 
 # ---- frame: streams ----
 f=$c/frame
@@ -191,6 +191,19 @@ printf '1m 200\n' > "$g/bad_level"
 printf '0 3\n' > "$g/bad_wavelength"
 : > "$g/bad_empty"
 
-for h in frame args train meta select set site timetable roughness; do
+# ---- building: building files (docs/BUILDING.md) ----
+g=$c/building
+printf 'name house\nfoundation all -10 M\nstorey -2 M\nstorey_high -1 M\namplification 6 M\n' > "$g/ok_fta"
+printf '# measured in one house\nname h1\nfoundation 8 0 C\nfoundation 31.5 -5 S\nfoundation 125 -9 C\nfloor 22 0.04 S\n' > "$g/ok_bands_floor"
+printf 'name bare\n' > "$g/ok_name_only"
+printf 'name x\nfoundation 17 -2 M\n' > "$g/bad_band"
+printf 'name x\nfloor 20 0.05 M\namplification 6 M\n' > "$g/bad_two_resonances"
+printf 'name x\nstorey -2 Q\n' > "$g/bad_grade"
+printf 'foundation all -5 M\n' > "$g/bad_no_name"
+printf 'name x\nfoundation all nan M\n' > "$g/bad_nan"
+printf 'name x\nfloor 20 M\n' > "$g/bad_arity"
+: > "$g/bad_empty"
+
+for h in frame args train meta select set site timetable roughness building; do
     printf '%-7s %3d seeds\n' "$h" "$(find "$c/$h" -type f | wc -l)"
 done

@@ -9,6 +9,7 @@
 
 #define PV_FUZZ_REPLAY /* the harnesses without their LLVMFuzzerTestOneInput */
 #include "../fuzz/fuzz_args.c"
+#include "../fuzz/fuzz_building.c"
 #include "../fuzz/fuzz_frame.c"
 #include "../fuzz/fuzz_meta.c"
 #include "../fuzz/fuzz_select.c"
@@ -28,6 +29,7 @@ static const struct {
     {"frame", pv_fuzz_read}, {"args", pv_fuzz_args},     {"train", pv_fuzz_train},
     {"meta", pv_fuzz_meta},  {"select", pv_fuzz_select}, {"set", pv_fuzz_set},
     {"site", pv_fuzz_site}, {"timetable", pv_fuzz_timetable}, {"roughness", pv_fuzz_roughness},
+    {"building", pv_fuzz_building},
 };
 
 /* Runs every seed of one corpus directory; returns how many there were. */
