@@ -144,8 +144,8 @@ int pv_foundation_compliance(const pv_hs_freq *hf, pv_hydraulic hyd, const pv_fo
     wave_numbers(hf, &kmax, &ksmin);
     double K1 = fmax(60 / a, 40 * kmax);
     /* panels of a quarter shear wave length (the Rayleigh pole's neighbourhood)
-     * and a quarter of the footprint's lobes; bisection does the rest */
-    double h0 = fmin(M_PI / (2 * a), fmax(0.25 * ksmin, K1 / 4000));
+     * and two of the footprint's lobes (sin ka/ka)^2; bisection does the rest */
+    double h0 = fmin(2 * M_PI / a, fmax(0.25 * ksmin, K1 / 4000));
     size_t np = (size_t)ceil(K1 / h0);
     if (np > 100000)
         return pv_fail(err, PV_ERR_USAGE, "a foundation of radius %g m: %zu panels of the wave-number integral, "

@@ -11,7 +11,7 @@ suite=examples
 set -o pipefail
 bin=${PV_BIN:-$(dirname "$(command -v pvkernel)")}
 
-STUDIES="fig5 speed-sweep harmonic-doppler pore-pressure-depth custom-train custom-soil layered-site ledsgard assessment roughness"
+STUDIES="fig5 speed-sweep harmonic-doppler pore-pressure-depth custom-train custom-soil layered-site ledsgard assessment roughness building"
 
 # run_study NAME: runs examples/NAME with QUICK=1 into $T/NAME, its output in
 # $T/NAME.log, make's status in $T/NAME.rc
@@ -195,3 +195,21 @@ kb() { awk -v r="$2" '$1 == "vz" && $2 == r { s += $7; n++ } END { if (n == 4) p
 check roughness/passage-kbf-8m between "$(kb "$d" y8:z0)" 0.3 1.5
 k8=$(kb "$d" y8:z0) k16=$(kb "$d" y16:z0) k64=$(kb "$d" y64:z0)
 check roughness/passage-kbf-decays sh -c "[ -n '$k64' ] && awk -v a='$k8' -v b='$k16' -v c='$k64' 'BEGIN { exit !(a > b && b > c && c > 0) }'"
+
+# ---- building: a house and a five-storey building at 16 m (quick: KB_Fmax
+# night 0.230 in the free field on the paper's soil, DIN not met; 0.172 on
+# the house's foundation, 0.138 on its first floor, met; FTA's fta-masonry
+# floor exactly half the free field's; the house's floor +11.6 dB in its
+# 20 Hz band without the passage average, its foundation -0.2 dB at 4 Hz)
+study building
+d=$T/building
+check building/picture png "$d/building.png"
+sv() { awk -v w="$2" -v c="$3" '$1 == w { print $c; exit }' "$d/summary-$1.txt"; }
+check building/free-kb-paper between "$(sv paper free 2)" 0.21 0.25
+check building/house-below-free sh -c "awk -v f=$(sv paper free 2) -v a=$(sv paper house-foundation 2) -v b=$(sv paper house-floor 2) 'BEGIN { exit !(b < a && a < f && b > 0) }'"
+check building/fta-floor-half near "$(calc 'b / a' a="$(sv paper free 2)" b="$(sv paper house-fta-floor 2)")" 0.5 0.01
+check building/din-verdicts sh -c "[ '$(sv paper free 3)' = NOT-MET ] && [ '$(sv paper house-foundation 3)' = met ]"
+bv() { awk -v f="$2" -v c="$3" '!/^#/ && $2 == f { print $c }' "$d/bands-$1.txt"; }
+check building/floor-resonance-band between "$(bv paper-house 20 6)" 8 15
+check building/foundation-low-frequency near "$(bv paper-house 4 5)" 0 1
+check building/layered-site-runs between "$(sv mezher2016 free 2)" 0.005 0.05
