@@ -25,7 +25,7 @@ CFLAGS   ?= $(OPT) -g
 # The library's layers, lowest first (docs/ARCHITECTURE.md): each folder of
 # lib/ is one archive, and a folder includes only from the layers that
 # tests/layers.sh allows it (make check fails on a wrong-way include).
-LAYERS      := base frames ground track load measure signal chain cli
+LAYERS      := base frames ground track load measure signal building chain cli
 PV_CPPFLAGS := -D_XOPEN_SOURCE=700 $(LAYERS:%=-Ilib/%) $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PV_CFLAGS   := -std=c11 -Wall -Wextra
 # Libraries by need: only the tools that do linear algebra link OpenBLAS and
@@ -33,8 +33,8 @@ PV_CFLAGS   := -std=c11 -Wall -Wextra
 LIBS_BASE   := $(shell pkg-config --libs zlib 2>/dev/null) -lm -lpthread
 LIBS_FFT    := $(shell pkg-config --libs fftw3 2>/dev/null)
 LIBS_LA     := $(shell pkg-config --libs lapacke openblas 2>/dev/null)
-LA_TOOLS    := pvkernel pvcouple pvdisp
-FFT_TOOLS   := pvifft pvstat pvassess pvrlevels pvrsample
+LA_TOOLS    := pvkernel pvcouple pvdisp pvbuild
+FFT_TOOLS   := pvifft pvstat pvassess pvrlevels pvrsample pvbuild
 PV_LDLIBS   := $(LIBS_LA) $(LIBS_FFT) $(LIBS_BASE)
 SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 PV_VARIANT_CFLAGS :=
@@ -76,7 +76,7 @@ BENCHES   := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 VERSION_H := $(B)/pv_version.h
 VERSION_OBJ := $(patsubst %.c,$(B)/%.o,$(shell grep -l PV_VERSION /dev/null $(LIB_SRC) $(TOOL_SRC) $(TEST_SRC) $(BENCH_SRC) 2>/dev/null))
 
-.PHONY: all tools tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness examples examples-quick fuzz install clean version FORCE
+.PHONY: all tools tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness building examples examples-quick fuzz install clean version FORCE
 .DELETE_ON_ERROR:
 
 # bin/ holds copies of the release tools; install -C -m 755 copies only what
@@ -170,6 +170,10 @@ ledsgard: all
 # an assessment over a timetable (examples/assessment; SITES= presets or site files)
 assess: all
 	@$(MAKE) --no-print-directory -C examples/assessment
+
+# free field, foundation and floor of two buildings (examples/building; SITES=)
+building: all
+	@$(MAKE) --no-print-directory -C examples/building
 
 # ground vibration from rail roughness (examples/roughness; SITES=, SPEEDS=)
 roughness: all
