@@ -13,7 +13,7 @@
 #define PV_CHAIN_MAX_COMPONENTS 16 /* ux uy uz vx vy vz ax ay az pf: 10 */
 
 static const pv_param params[] = {
-    {"timetable", PV_P_STRING, NULL, PV_U_NONE, 1, 0, NULL, "the timetable file (docs/ASSESSMENT.md)"},
+    {"timetable", PV_P_FILE, NULL, PV_U_NONE, 1, 0, NULL, "the timetable file (docs/ASSESSMENT.md)"},
     {"component", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL,
      "velocities to assess, the worst counts (default: every velocity of the histories)"},
     {"receiver", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL,

@@ -13,8 +13,8 @@
 #include "tool.h"
 
 static const pv_param params[] = {
-    {"soil", PV_P_STRING, "paper", PV_U_NONE, 1, 0, NULL,
-     "soil preset, layered site preset (site-paper, crust, mezher2016, ledsgard) or site file (docs/SITES.md)"},
+    {"soil", PV_P_FILE, "paper", PV_U_NONE, 1, 0, PV_SOIL_PRESETS "|" PV_SITE_PRESETS,
+     "soil preset, layered site preset (from site-paper on) or site file (docs/SITES.md)"},
     {"fmin", PV_P_DOUBLE, "1", PV_U_FREQ, 1e-3, 1e4, NULL, "lowest frequency"},
     {"fmax", PV_P_DOUBLE, "60", PV_U_FREQ, 1e-3, 1e4, NULL, "highest frequency"},
     {"nf", PV_P_INT, "60", PV_U_NONE, 1, 10000, NULL, "frequencies, evenly spaced from fmin to fmax"},

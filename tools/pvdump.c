@@ -16,7 +16,7 @@ static const pv_param params[] = {
      "frame indices to dump, e.g. 0,2,5-9 (0-based; default all)"},
     {"select", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL,
      "AXIS:NAME_OR_INDEX[,...]: keep one index along an axis (by label or number)"},
-    {"out", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL,
+    {"out", PV_P_FILE, "", PV_U_NONE, 1, 0, NULL,
      "format=npy: write OUT_000.npy, ... per frame (default: one frame to stdout)"},
     {"polar", PV_P_BOOL, "n", PV_U_NONE, 1, 0, NULL, "complex: also abs and phase columns"},
     {"header", PV_P_BOOL, "y", PV_U_NONE, 1, 0, NULL, "text/csv: print the column header"},

@@ -48,7 +48,7 @@ static const pv_tool tool = {
         "(1/2pi) sum_n X(q_n) dq (for the rail: the moving receptance), and the line\n"
         "transfer sqrt((1/2pi) sum_n |X(q_n)|^2 dq) = sqrt(int |x(x)|^2 dx) as V -> 0\n"
         "(the FTA's line-source transfer mobility); per unit load with train=single force=1.",
-    .example = "pvkernel ... | pvcouple ... | pvload train=paper5 | pvifft components=vz,pf pad=4 > hist.pv",
+    .example = "pvkernel speed=250km/h | pvcouple | pvload train=paper5 | pvifft components=vz,pf pad=4 > hist.pv",
     .params = params,
     .nparams = sizeof params / sizeof params[0],
     .max_files = 1,

@@ -18,9 +18,8 @@
 #include "tool.h"
 
 static const pv_param params[] = {
-    {"soil", PV_P_STRING, "paper", PV_U_NONE, 1, 0, NULL,
-     "soil preset (paper, paper-lowperm, paper-elastic, paper-fluidless, notes), layered site preset "
-     "(site-paper, crust, mezher2016, ledsgard) or site file (docs/SITES.md)"},
+    {"soil", PV_P_FILE, "paper", PV_U_NONE, 1, 0, PV_SOIL_PRESETS "|" PV_SITE_PRESETS,
+     "soil preset, layered site preset (from site-paper on) or site file (docs/SITES.md)"},
     {"mu", PV_P_DOUBLE, "", PV_U_STRESS, 1e-3, 1e13, NULL, "shear modulus of the skeleton (preset)"},
     {"nu", PV_P_DOUBLE, "", PV_U_NONE, -0.999, 0.4999, NULL, "drained Poisson's ratio (preset)"},
     {"rho", PV_P_DOUBLE, "", PV_U_DENSITY, 1e-6, 1e5, NULL, "soil density, read as rho_reading says (preset)"},

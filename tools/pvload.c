@@ -17,15 +17,14 @@
 #define MAX_INPUTS 16
 
 static const pv_param params[] = {
-    {"train", PV_P_STRING, "paper5", PV_U_NONE, 1, 0, NULL,
-     "preset (paper5, ice3, thalys, tgv, x2000, single) or a train file"},
+    {"train", PV_P_FILE, "paper5", PV_U_NONE, 1, 0, PV_TRAIN_PRESETS, "preset or a train file (docs/TRAINS.md)"},
     {"force", PV_P_DOUBLE, "", PV_U_FORCE, 0, PV_AXLE_LOAD_MAX, NULL,
      "set every axle load to this (default: the train's)"},
     {"amp", PV_P_LIST, "1", PV_U_NONE, -1e6, 1e6, NULL,
      "amplitude of each input's harmonic, relative to the axle loads"},
     {"phase", PV_P_LIST, "0", PV_U_NONE, -1e6, 1e6, NULL,
      "phase of each harmonic, degrees: force amp F cos(Omega t - phase)"},
-    {"forces", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL,
+    {"forces", PV_P_FILE, "", PV_U_NONE, 1, 0, NULL,
      "pvrough's frame: each axle's complex dynamic force per case instead of its static load"},
     {"speed", PV_P_DOUBLE, "", PV_U_SPEED, PV_SPEED_MIN, PV_SPEED_MAX, NULL,
      "check: must equal the streams' load.speed"},
@@ -49,7 +48,7 @@ static const pv_tool tool = {
         "train as a file. forces=FILE (pvrough's frame at the input's load.omega): the\n"
         "axles carry those complex forces (per m of roughness), S_h(q) = sum_k F_kh\n"
         "exp(i q pos_k) per hydraulic case; one input, amp=1, phase=0.",
-    .example = "pvkernel ... | pvcouple ... | pvload train=paper5 | pvifft > hist.pv\n"
+    .example = "pvkernel speed=250km/h | pvcouple | pvload train=paper5 | pvifft > hist.pv\n"
                "    pvload train=ice3 amp=1,0.1 phase=0,90 static.pv f20.pv > loaded.pv\n"
                "    pvload train=thalys print=y",
     .params = params,

@@ -27,14 +27,14 @@ static double band_lo(int b) { return pow(10.0, b / 10.0 - 0.05); }
 static double band_hi(int b) { return pow(10.0, b / 10.0 + 0.05); }
 
 static const pv_param params[] = {
-    {"roughness", PV_P_STRING, "fra6", PV_U_NONE, 1, 0, NULL,
-     "rail roughness: iso3095, cnossos-e, cnossos-m, fra1..fra6, a band file, or parts joined by +"},
+    {"roughness", PV_P_FILE, "fra6", PV_U_NONE, 1, 0, PV_ROUGHNESS_PRESETS,
+     "rail roughness: a preset spectrum, a band file, or parts joined by + (docs/ROUGHNESS.md)"},
     {"patch", PV_P_DOUBLE, "0", PV_U_LENGTH, 0, 0.1, NULL,
      "contact filter: the Hertzian patch's semi-length in the rolling direction (0: no filter; 5-7 mm typical)"},
     {"component", PV_P_CHOICE, "vz", PV_U_NONE, 1, 0, "vx|vy|vz", "the velocity"},
     {"tpass", PV_P_DOUBLE, "0", PV_U_TIME, 0, 1e5, NULL,
      "averaging time of the levels, s (0: the train's length / V)"},
-    {"static", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL,
+    {"static", PV_P_FILE, "", PV_U_NONE, 1, 0, NULL,
      "the quasi-static history (pvifft, f0 = 0): its band levels over the same time, and the total"},
     {"format", PV_P_CHOICE, "text", PV_U_NONE, 1, 0, "text|frames", "gnuplot table or a stat frame"},
     {"compress", PV_P_INT, "0", PV_U_NONE, 0, 9, NULL, "deflate level of the frame (0: store)"},

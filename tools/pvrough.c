@@ -17,8 +17,8 @@
 #include "wheelrail.h"
 
 static const pv_param params[] = {
-    {"train", PV_P_STRING, "paper5", PV_U_NONE, 1, 0, NULL, "preset or train file (its axle positions)"},
-    {"vehicle", PV_P_STRING, "auto", PV_U_NONE, 1, 0, NULL,
+    {"train", PV_P_FILE, "paper5", PV_U_NONE, 1, 0, PV_TRAIN_PRESETS, "preset or train file (its axle positions)"},
+    {"vehicle", PV_P_STRING, "auto", PV_U_NONE, 1, 0, "auto|custom",
      "the wheel's model: auto (the train preset's, docs/TRAINS.md) or custom (the keys below)"},
     {"unsprung", PV_P_DOUBLE, "1800", PV_U_NONE, 1, 1e5, NULL, "unsprung mass per axle, kg"},
     {"k1", PV_P_DOUBLE, "0", PV_U_NONE, 0, 1e10, NULL, "primary suspension stiffness per axle, N/m (0: none)"},
@@ -48,7 +48,7 @@ static const pv_tool tool = {
         "hydraulic case. Writes the forces (N per m of roughness, exp(-i Omega t)) as a\n"
         "stat frame: axes quantity (F_re, F_im, F_abs), axle, hydraulic; pvload forces=\n"
         "loads the track with them. Sign convention and the wheel model: docs/ROUGHNESS.md.",
-    .example = "pvkernel f0=20 ... | pvcouple ... > c20.pv; pvrough train=ice3 c20.pv > f20.pv\n"
+    .example = "pvkernel speed=100km/h f0=20 | pvcouple > c20.pv; pvrough train=ice3 c20.pv > f20.pv\n"
                "    pvload train=ice3 forces=f20.pv c20.pv | pvifft kind=spectrum > s20.pv",
     .params = params,
     .nparams = sizeof params / sizeof params[0],

@@ -19,8 +19,8 @@
 #include "tool.h"
 
 static const pv_param params[] = {
-    {"roughness", PV_P_STRING, "fra6", PV_U_NONE, 1, 0, NULL,
-     "rail roughness: iso3095, cnossos-e, cnossos-m, fra1..fra6, a band file, or parts joined by +"},
+    {"roughness", PV_P_FILE, "fra6", PV_U_NONE, 1, 0, PV_ROUGHNESS_PRESETS,
+     "rail roughness: a preset spectrum, a band file, or parts joined by + (docs/ROUGHNESS.md)"},
     {"patch", PV_P_DOUBLE, "0", PV_U_LENGTH, 0, 0.1, NULL,
      "contact filter: the Hertzian patch's semi-length in the rolling direction (0: no filter; 5-7 mm typical)"},
     {"components", PV_P_STRING, "vz", PV_U_NONE, 1, 0, NULL,

@@ -423,6 +423,7 @@ static int parse_value(const pv_param *p, pval *v, pv_err *err)
             return pv_fail(err, PV_ERR_USAGE, "%s=%s: not an integer", p->name, s);
         return check_range(p, s, (double)v->l, err);
     case PV_P_STRING:
+    case PV_P_FILE:
         return 0;
     case PV_P_CHOICE:
         v->choice = choice_index(p->choices, s);

@@ -17,10 +17,11 @@
 typedef enum {
     PV_P_DOUBLE, /* a number, optional unit suffix */
     PV_P_INT,    /* an integer */
-    PV_P_STRING, /* free text (a file name, a preset name) */
+    PV_P_STRING, /* free text (a case name, a selection; a file is PV_P_FILE) */
     PV_P_CHOICE, /* one of choices ("a|b|c"); value is the index */
     PV_P_BOOL,   /* y/n, yes/no, 1/0, true/false */
-    PV_P_LIST    /* comma-separated numbers with the parameter's unit, or a:b:n range */
+    PV_P_LIST,   /* comma-separated numbers with the parameter's unit, or a:b:n range */
+    PV_P_FILE    /* a file name, or one of choices' preset names (read as PV_P_STRING) */
 } pv_ptype;
 
 typedef struct {
@@ -29,7 +30,11 @@ typedef struct {
     const char *def;     /* default as it would be typed; NULL: required; "" : unset */
     pv_unit unit;
     double min, max;     /* inclusive range in SI for numbers; no check if min > max */
-    const char *choices; /* PV_P_CHOICE: "permeable|impermeable|impermeable-dpdz" */
+    /* PV_P_CHOICE: the values, "permeable|impermeable|impermeable-dpdz".
+     * PV_P_FILE, PV_P_STRING: names the text may be (a library's presets,
+     * PV_SOIL_PRESETS; the items of a comma list), for -h, the manual and the
+     * shell's completion; not checked by the parser. NULL: none. */
+    const char *choices;
     const char *doc;     /* one line */
 } pv_param;
 
@@ -72,6 +77,15 @@ const char *pv_args_summary(const pv_args *a);
 
 /* Full help: usage line, purpose, parameter table with defaults/units/ranges, example. */
 void pv_usage(const pv_tool *t, FILE *fp);
+
+/* The tool's manual page, section 1, in man(7) roff (cli_man.c), from the
+ * same table: every tool writes it with --man. */
+void pv_man_page(const pv_tool *t, FILE *fp);
+
+/* A bash completion script for the tool (cli_complete.c; zsh through
+ * bashcompinit): parameter names with '=', choices, preset names, files for
+ * PV_P_FILE parameters and input files. Every tool writes it with --completion. */
+void pv_completion_script(const pv_tool *t, FILE *fp);
 
 /* Levenshtein distance, for "did you mean" suggestions. */
 size_t pv_edit_distance(const char *a, const char *b);

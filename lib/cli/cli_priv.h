@@ -30,4 +30,10 @@ struct pv_args {
 /* "[0, 300]", ">= 0", "<= 5" of a parameter's range in SI; "" when unchecked. */
 void pv_param_range_text(const pv_param *p, char *buf, size_t len);
 
+/* The type as -h and the manual name it: "integer", "file", "y/n", ... */
+const char *pv_param_type_name(const pv_param *p);
+/* What follows a parameter's names in -h and the manual: "" for a choice,
+ * " (or a file)" for a file's presets; NULL when it has no names. */
+const char *pv_param_names_note(const pv_param *p);
+
 #endif

@@ -61,7 +61,7 @@ const char *pv_args_summary(const pv_args *a)
     for (size_t i = 0; i < a->t->nparams && rc == 0; i++) {
         const pv_param *p = &a->t->params[i];
         const pval *v = &a->v[i];
-        if (!v->have && !(p->type == PV_P_STRING && v->text))
+        if (!v->have && !((p->type == PV_P_STRING || p->type == PV_P_FILE) && v->text))
             continue;
         char head[160], num[40];
         snprintf(head, sizeof head, "%s%s=", len ? " " : "", p->name);
@@ -77,6 +77,7 @@ const char *pv_args_summary(const pv_args *a)
             break;
         case PV_P_BOOL: rc |= sum_put(&s, &len, &cap, v->choice ? "y" : "n"); break;
         case PV_P_STRING:
+        case PV_P_FILE:
         case PV_P_CHOICE: rc |= sum_word(&s, &len, &cap, v->text ? v->text : ""); break;
         case PV_P_LIST:
             for (size_t j = 0; j < v->nlist && rc == 0; j++) {
@@ -98,16 +99,24 @@ const char *pv_args_summary(const pv_args *a)
 
 /* ---- help ---- */
 
-static const char *type_hint(const pv_param *p)
+const char *pv_param_type_name(const pv_param *p)
 {
     switch (p->type) {
     case PV_P_INT: return "integer";
     case PV_P_STRING: return "text";
+    case PV_P_FILE: return "file";
     case PV_P_CHOICE: return "choice";
     case PV_P_BOOL: return "y/n";
     case PV_P_LIST: return "list";
     default: return "";
     }
+}
+
+const char *pv_param_names_note(const pv_param *p)
+{
+    if (!p->choices)
+        return NULL;
+    return p->type == PV_P_FILE ? " (or a file)" : "";
 }
 
 void pv_usage(const pv_tool *t, FILE *fp)
@@ -120,7 +129,7 @@ void pv_usage(const pv_tool *t, FILE *fp)
         char r[80];
         pv_param_range_text(p, r, sizeof r);
         size_t dl = p->def ? strlen(p->def) : strlen("(required)");
-        const char *u = p->unit != PV_U_NONE ? pv_unit_si(p->unit) : type_hint(p);
+        const char *u = p->unit != PV_U_NONE ? pv_unit_si(p->unit) : pv_param_type_name(p);
         wn = strlen(p->name) > wn ? strlen(p->name) : wn;
         wd = dl > wd ? dl : wd;
         wu = strlen(u) > wu ? strlen(u) : wu;
@@ -136,14 +145,15 @@ void pv_usage(const pv_tool *t, FILE *fp)
             char r[80];
             pv_param_range_text(p, r, sizeof r);
             const char *def = !p->def ? "(required)" : *p->def ? p->def : "-";
-            const char *u = p->unit != PV_U_NONE ? pv_unit_si(p->unit) : type_hint(p);
+            const char *u = p->unit != PV_U_NONE ? pv_unit_si(p->unit) : pv_param_type_name(p);
             fprintf(fp, "  %-*s  %-*s  %-*s  %-*s  %s\n", (int)wn, p->name, (int)wd, def,
                     (int)wu, u, (int)wr, *r ? r : "-", p->doc ? p->doc : "");
         }
         int any = 0;
         for (size_t i = 0; i < t->nparams; i++) {
             const pv_param *p = &t->params[i];
-            if (p->type != PV_P_CHOICE || !p->choices)
+            const char *note = pv_param_names_note(p);
+            if (!note)
                 continue;
             if (!any++)
                 fprintf(fp, "\nchoices:\n");
@@ -153,7 +163,7 @@ void pv_usage(const pv_tool *t, FILE *fp)
                 fprintf(fp, " %.*s", (int)len, c);
                 c += len + (c[len] == '|');
             }
-            fprintf(fp, "\n");
+            fprintf(fp, "%s\n", note);
         }
         /* The accepted suffixes of each dimension used by this tool. */
         int used[32] = {0};
@@ -170,7 +180,8 @@ void pv_usage(const pv_tool *t, FILE *fp)
         }
     }
     fprintf(fp, "\ncommon: par=FILE reads more key=value lines ('#' comments); later words "
-                "override earlier ones;\n        -h, --help: this text; --version\n");
+                "override earlier ones;\n        -h, --help: this text; --version; --man: the manual page (roff);\n"
+                "        --completion: a bash completion script\n");
     if (t->details)
         fprintf(fp, "\n%s\n", t->details);
     if (t->example)

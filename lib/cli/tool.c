@@ -117,6 +117,14 @@ pv_args *pv_tool_start(const pv_tool *t, int argc, char **argv)
             pv_usage(t, stdout);
             pv_tool_finish(t);
         }
+        if (strcmp(argv[i], "--man") == 0) {
+            pv_man_page(t, stdout);
+            pv_tool_finish(t);
+        }
+        if (strcmp(argv[i], "--completion") == 0) {
+            pv_completion_script(t, stdout);
+            pv_tool_finish(t);
+        }
         if (strcmp(argv[i], "--version") == 0) {
             printf("%s (porovib) %s\n", t->name, PV_VERSION);
             pv_tool_finish(t);

@@ -8,7 +8,7 @@
 #include "cli.h"
 #include "frame.h"
 
-/* Handles -h/--help/--version, no arguments on a terminal (prints usage),
+/* Handles -h/--help/--version/--man/--completion, no arguments on a terminal (prints usage),
  * a terminal on stdin for a frame-reading tool, and parse errors (exit 2).
  * Sets SIGPIPE to its default action so that a closed pipe ends the tool quietly. */
 pv_args *pv_tool_start(const pv_tool *t, int argc, char **argv);

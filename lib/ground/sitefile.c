@@ -76,7 +76,7 @@ int pv_site_preset(const char *name, pv_site *s)
     return -1;
 }
 
-const char *pv_site_preset_names(void) { return "site-paper|crust|mezher2016|ledsgard"; }
+const char *pv_site_preset_names(void) { return PV_SITE_PRESETS; }
 
 /* One key=value of a medium; the keys and units of pvkernel's own. */
 static int set_key(pv_soil *m, double *thick, int is_layer, const char *key, const char *val, double *nu,

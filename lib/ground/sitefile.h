@@ -14,7 +14,8 @@
 #include "layered.h"
 
 int pv_site_preset(const char *name, pv_site *s); /* -1 if unknown */
-const char *pv_site_preset_names(void);
+#define PV_SITE_PRESETS "site-paper|crust|mezher2016|ledsgard" /* the preset names */
+const char *pv_site_preset_names(void);                    /* PV_SITE_PRESETS */
 int pv_site_parse(const char *text, const char *name, pv_site *s, pv_err *err);
 int pv_site_load(const char *path, pv_site *s, pv_err *err);
 

@@ -75,5 +75,5 @@ int pv_soil_preset(const char *name, pv_soil *s)
 
 const char *pv_soil_preset_names(void)
 {
-    return "paper|paper-lowperm|paper-elastic|paper-fluidless|notes";
+    return PV_SOIL_PRESETS;
 }

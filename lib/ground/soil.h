@@ -49,5 +49,6 @@ static inline double complex pv_rayleigh_from_s(double complex ks, double nu)
  *   notes            the physics notes' undamped test case
  * Returns -1 for an unknown name. */
 int pv_soil_preset(const char *name, pv_soil *s);
-/* Comma-separated list of the preset names, for usage texts. */
-const char *pv_soil_preset_names(void);
+/* The preset names, "a|b|c", for usage texts and the tools' parameter tables. */
+#define PV_SOIL_PRESETS "paper|paper-lowperm|paper-elastic|paper-fluidless|notes"
+const char *pv_soil_preset_names(void); /* PV_SOIL_PRESETS */

@@ -35,7 +35,7 @@ static const double fra_Av[6] = {1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339}
 #define FRA_LMIN 1.524    /* m */
 #define FRA_LMAX 304.8    /* m */
 
-const char *pv_roughness_preset_names(void) { return "iso3095, cnossos-e, cnossos-m, fra1 .. fra6"; }
+const char *pv_roughness_preset_names(void) { return PV_ROUGHNESS_PRESETS; }
 
 static void table_part(pv_rough_part *p, const char *name, const double *lambda, double scale, const double *L,
                        size_t n)

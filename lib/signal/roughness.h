@@ -43,7 +43,9 @@ int pv_roughness_get(const char *spec, pv_roughness *r, pv_err *err);
 /* A band file's text: "wavelength level" per line (wavelength with a length
  * unit, level dB re 1 um), '#' comments; errors name FILE:LINE. */
 int pv_roughness_parse_bands(const char *text, const char *name, pv_rough_part *p, pv_err *err);
-const char *pv_roughness_preset_names(void);
+/* the preset names (a spectrum is one, a band file, or parts joined by '+') */
+#define PV_ROUGHNESS_PRESETS "iso3095|cnossos-e|cnossos-m|fra1|fra2|fra3|fra4|fra5|fra6"
+const char *pv_roughness_preset_names(void); /* PV_ROUGHNESS_PRESETS */
 
 /* S(kappa), m^2/(rad/m); NaN where no part covers 2 pi / kappa. */
 double pv_roughness_psd(const pv_roughness *r, double kappa);

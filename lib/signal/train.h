@@ -32,7 +32,8 @@ int pv_train_parse(const char *text, const char *fname, pv_train *t, pv_err *err
 int pv_train_read_file(const char *path, pv_train *t, pv_err *err);
 /* A built-in train (pv_train_preset_names lists them). */
 int pv_train_preset(const char *name, pv_train *t, pv_err *err);
-const char *pv_train_preset_names(void);
+#define PV_TRAIN_PRESETS "paper5|ice3|thalys|tgv|x2000|single" /* the preset names */
+const char *pv_train_preset_names(void);                  /* PV_TRAIN_PRESETS */
 /* The preset by name, else the file at that path. */
 int pv_train_get(const char *name_or_path, pv_train *t, pv_err *err);
 void pv_train_free(pv_train *t);

@@ -136,7 +136,7 @@ static const preset presets[] = {
 
 const char *pv_train_preset_names(void)
 {
-    return "paper5, ice3, thalys, tgv, x2000, single";
+    return PV_TRAIN_PRESETS;
 }
 
 int pv_train_preset(const char *name, pv_train *t, pv_err *err)

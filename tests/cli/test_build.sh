@@ -66,7 +66,7 @@ check history-carries-version has info.txt "history: pvgen $release+$ver n1=2"
 # a new version recompiles what uses it (and relinks), nothing else; the same one nothing
 mk VARIANT=$V CFLAGS=-O0 PV_BUILD_VERSION=check.1 tools > v1.log 2>&1
 compiled=$(awk '{ for (i = 1; i < NF; i++) if ($i == "-c") print $(i + 1) }' v1.log | sort | tr '\n' ' ')
-check new-version-recompiles-its-users test "$compiled" = "lib/cli/tool.c lib/frames/frame.c "
+check new-version-recompiles-its-users test "$compiled" = "lib/cli/cli_man.c lib/cli/tool.c lib/frames/frame.c "
 check new-version-printed test "$("$top/build/$V/bin/pvcat" --version)" = "pvcat (porovib) $release+check.1"
 mk VARIANT=$V CFLAGS=-O0 PV_BUILD_VERSION=check.1 tools > v2.log 2>&1
 check same-version-rebuilds-nothing sh -c '! grep -q -- " -c " v2.log && ! grep -q "^ar " v2.log'

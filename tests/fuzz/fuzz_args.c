@@ -229,6 +229,7 @@ static int args_same(const pv_args *a, const pv_args *b)
                 return 0;
             break;
         case PV_P_STRING:
+        case PV_P_FILE:
             if (!sa != !sb || (sa && strcmp(sa, sb) != 0))
                 return 0;
             break;

@@ -296,6 +296,62 @@ static void help(void)
     free(buf);
 }
 
+/* Runs the shell command cmd with the text written by put(t, fp) in the file
+ * $F; returns its standard output (to free) or NULL. */
+static char *run_on(const char *cmd, void (*put)(const pv_tool *, FILE *), const pv_tool *t)
+{
+    char path[] = "/tmp/pvt_cliXXXXXX", line[4096], *out = NULL;
+    int fd = mkstemp(path);
+    FILE *fp = fd >= 0 ? fdopen(fd, "w") : NULL;
+    if (!fp)
+        return NULL;
+    put(t, fp);
+    fclose(fp);
+    snprintf(line, sizeof line, "export F=%s; %s", path, cmd);
+    FILE *p = popen(line, "r");
+    size_t len = 0;
+    FILE *mem = open_memstream(&out, &len);
+    for (size_t n; p && (n = fread(line, 1, sizeof line, p)) > 0;)
+        fwrite(line, 1, n, mem);
+    fclose(mem);
+    int rc = p ? pclose(p) : -1;
+    unlink(path);
+    if (rc != 0) {
+        free(out);
+        return NULL;
+    }
+    return out;
+}
+
+/* The manual page and the completion of a table whose texts hold what roff
+ * and the shell treat specially: both must give them back as written. */
+static void man_and_completion(void)
+{
+    static const pv_param odd[] = {
+        {"in", PV_P_FILE, "", PV_U_NONE, 1, 0, "alpha|beta-2", "a file or a preset"},
+        {"mode", PV_P_CHOICE, "it's", PV_U_NONE, 1, 0, "it's|x-y", "a choice with a quote"},
+        {"speed", PV_P_DOUBLE, "250km/h", PV_U_SPEED, 0, 300, NULL, "train speed"},
+    };
+    pv_tool t = {.name = "pvodd", .purpose = "a tool with odd texts", .synopsis = "pvodd [key=value ...]",
+                 .details = ".starts with a dot\n'starts with a quote\nback\\slash and a-b `tick`",
+                 .example = "pvodd speed=1 | pvinfo", .params = odd, .nparams = 3, .max_files = 1};
+    char *txt = run_on("groff -man -ww -Tascii -P-c -P-b -P-u \"$F\" 2>&1", pv_man_page, &t);
+    CHECK("man/renders", txt != NULL, "groff failed (is groff installed? bash .ci/deps)");
+    const char *want[] = {".starts with a dot", "'starts with a quote", "back\\slash and a-b `tick`",
+                          "mode=choice", "One of: it's, x-y.", "Presets: alpha, beta-2; or a file.",
+                          "Range: [0, 300] m/s.", "pvodd speed=1 | pvinfo", "pvinfo(1)", "in=FILE"};
+    for (size_t i = 0; txt && i < sizeof want / sizeof want[0]; i++)
+        CHECK("man/text-as-written", strstr(txt, want[i]) != NULL, "'%s' not in the page:\n%s", want[i], txt);
+    CHECK("man/no-warning", txt && !strstr(txt, "warning"), "%s", txt ? txt : "");
+    free(txt);
+    txt = run_on("cd / && bash -c 'source \"$F\"; for l in \"pvodd mode=it\" \"pvodd in=be\" \"pvodd sp\"; do "
+                 "COMP_LINE=$l; COMP_POINT=${#l}; _porovib_pvodd; echo \"${COMPREPLY[*]}\"; done'",
+                 pv_completion_script, &t);
+    CHECK("complete/runs", txt != NULL, "bash failed on the script");
+    CHECK("complete/answers", txt && !strncmp(txt, "it's\nbeta-2\nspeed=\n", 20), "%s", txt ? txt : "");
+    free(txt);
+}
+
 static void tool_logic(void)
 {
     static const pv_param none[] = {{"x", PV_P_INT, "1", PV_U_NONE, 1, 0, NULL, "x"}};
@@ -322,6 +378,7 @@ int main(void)
     lists();
     words_and_files();
     help();
+    man_and_completion();
     tool_logic();
     PVT_END();
 }
