@@ -5,6 +5,8 @@
 CC      ?= cc
 reverse = $(if $(1),$(call reverse,$(wordlist 2,$(words $(1)),$(1))) $(firstword $(1)))
 PREFIX  ?= /usr/local
+MANDIR  ?= $(PREFIX)/share/man
+BASHCOMPDIR ?= $(PREFIX)/share/bash-completion/completions
 VARIANT ?= rel
 B       := build/$(VARIANT)
 
@@ -73,21 +75,27 @@ LIBPV     := $(foreach l,$(call reverse,$(LAYERS)),$(B)/lib/libpv$(l).a)
 TOOLS     := $(TOOL_SRC:tools/%.c=$(B)/bin/%)
 TESTS     := $(TEST_SRC:tests/unit/%.c=$(B)/tests/%)
 BENCHES   := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
+# each tool's manual page and bash completion, written by the tool from its
+# parameter table (--man, --completion); porovib(7) from share/
+MAN1      := $(TOOLS:$(B)/bin/%=$(B)/share/man/man1/%.1)
+MAN7      := $(B)/share/man/man7/porovib.7
+BASHCOMP  := $(TOOLS:$(B)/bin/%=$(B)/share/bash-completion/completions/%)
 VERSION_H := $(B)/pv_version.h
 VERSION_OBJ := $(patsubst %.c,$(B)/%.o,$(shell grep -l PV_VERSION /dev/null $(LIB_SRC) $(TOOL_SRC) $(TEST_SRC) $(BENCH_SRC) 2>/dev/null))
 
-.PHONY: all tools tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness examples examples-quick fuzz install clean version FORCE
+.PHONY: all tools man uninstall tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness examples examples-quick fuzz install clean version FORCE
 .DELETE_ON_ERROR:
 
 # bin/ holds copies of the release tools; install -C -m 755 copies only what
 # differs and restores the mode of a copy that lost it (cp -f would keep it).
-all: tools
+all: tools man
 ifeq ($(VARIANT),rel)
 	@mkdir -p bin && for t in $(TOOLS); do install -C -m 755 $$t bin/ || exit 1; done
 endif
 
 tools: $(TOOLS)
-tests: $(TESTS) tools
+man: $(MAN1) $(MAN7) $(BASHCOMP)
+tests: $(TESTS) tools man
 
 $(B)/%.o: %.c
 	@mkdir -p $(dir $@)
@@ -123,6 +131,16 @@ $(TOOLS): $(B)/bin/%: $(B)/tools/%.o $(LIBPV)
 	@mkdir -p $(dir $@)
 	$(CC) $(PV_VARIANT_LDFLAGS) $(LDFLAGS) $^ $(if $(filter $*,$(LA_TOOLS)),$(LIBS_LA)) \
 	    $(if $(filter $*,$(FFT_TOOLS)),$(LIBS_FFT)) $(LIBS_BASE) $(LDLIBS) -o $@
+
+$(MAN1): $(B)/share/man/man1/%.1: $(B)/bin/%
+	@mkdir -p $(dir $@)
+	@$< --man > $@
+$(BASHCOMP): $(B)/share/bash-completion/completions/%: $(B)/bin/%
+	@mkdir -p $(dir $@)
+	@$< --completion > $@
+$(MAN7): share/porovib.7.in share/porovib7.sh $(TOOLS)
+	@mkdir -p $(dir $@)
+	@share/porovib7.sh $(TOOLS) < $< > $@
 
 $(TESTS): $(B)/tests/%: $(B)/tests/unit/%.o $(LIBPV)
 	@mkdir -p $(dir $@)
@@ -182,9 +200,17 @@ examples examples-quick: all
 fuzz:
 	@tests/fuzz/run.sh
 
+# the tools, their pages and completions; each file installed is listed in
+# the prefix's manifest, which make uninstall removes with what it lists
+PV_MANIFEST = $(PREFIX)/share/porovib/install-manifest
 install: all
-	install -d $(DESTDIR)$(PREFIX)/bin
-	install -m 755 bin/* $(DESTDIR)$(PREFIX)/bin/
+	@share/install.sh "$(DESTDIR)" "$(PV_MANIFEST)" "$(PREFIX)/bin" 755 $(TOOLS)
+	@share/install.sh "$(DESTDIR)" "$(PV_MANIFEST)" "$(MANDIR)/man1" 644 $(MAN1)
+	@share/install.sh "$(DESTDIR)" "$(PV_MANIFEST)" "$(MANDIR)/man7" 644 $(MAN7)
+	@share/install.sh "$(DESTDIR)" "$(PV_MANIFEST)" "$(BASHCOMPDIR)" 644 $(BASHCOMP)
+
+uninstall:
+	@share/install.sh --uninstall "$(DESTDIR)" "$(PV_MANIFEST)"
 
 clean:
 	rm -rf build bin out
