@@ -12,6 +12,7 @@ say() { echo "install.sh: $*" >&2; }
 # mkdirs DIR: creates DESTDIR/DIR and its missing parents, listing each.
 mkdirs() {
     [ -d "$dest$1" ] && return 0
+    [ "$1" = / ] && { mkdir -p "$dest"; return 0; } # DESTDIR itself: staging, not listed
     mkdirs "$(dirname "$1")"
     mkdir "$dest$1"
     echo "d $1" >> "$list"

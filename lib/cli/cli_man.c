@@ -239,10 +239,14 @@ static size_t add_named(const char *s, const char *self, char names[][32], size_
     return n;
 }
 
+/* The chain's stages and its inspector, which every page links. */
+static const char pipeline[] = "pvkernel | pvcouple | pvload | pvifft | pvstat; pvinfo";
+
 static void man_see_also(const pv_tool *t, FILE *fp)
 {
     char names[64][32];
-    size_t n = add_named(t->synopsis, t->name, names, 0, 64);
+    size_t n = add_named(pipeline, t->name, names, 0, 64);
+    n = add_named(t->synopsis, t->name, names, n, 64);
     n = add_named(t->details, t->name, names, n, 64);
     n = add_named(t->example, t->name, names, n, 64);
     for (size_t i = 0; i < t->nparams; i++)

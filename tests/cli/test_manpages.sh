@@ -226,6 +226,17 @@ if inst install PREFIX="$P"; then
     fi
     P2=$T/prefix2 && mkdir "$P2" && inst install PREFIX="$P2" && inst uninstall PREFIX="$P2" &&
         [ -z "$(ls -A "$P2")" ] && pass uninstall/prefix-empty || fail uninstall/prefix-empty "left: $(cd "$P2" && find . | head)"
+    # a staged install (packaging): everything under DESTDIR/PREFIX, undone the same way
+    D=$T/stage
+    if inst install DESTDIR="$D" PREFIX=/opt/pv; then
+        out=$(cd "$D" && find . -mindepth 1 ! -path './opt' ! -path './opt/pv' ! -path './opt/pv/*' | head -3)
+        [ -z "$out" ] && [ -f "$D/opt/pv/share/man/man1/pvkernel.1" ] && [ -x "$D/opt/pv/bin/pvkernel" ] &&
+            pass install/destdir || fail install/destdir "outside DESTDIR/PREFIX: $out"
+        inst uninstall DESTDIR="$D" PREFIX=/opt/pv && [ -z "$(ls -A "$D")" ] && pass uninstall/destdir ||
+            fail uninstall/destdir "left: $(cd "$D" && find . | head -5)"
+    else
+        fail install/destdir "$(tail -3 make.out)"
+    fi
 else
     fail install "$(tail -3 make.out)"
 fi
