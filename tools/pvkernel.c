@@ -19,9 +19,8 @@
 
 /* The soil's ranges are the one table of every soil (soil.h), which site files use too. */
 static const pv_param params[] = {
-    {"soil", PV_P_STRING, "paper", PV_U_NONE, 1, 0, NULL,
-     "soil preset (paper, paper-lowperm, paper-elastic, paper-fluidless, notes), layered site preset "
-     "(site-paper, crust, mezher2016, ledsgard) or site file (docs/SITES.md)"},
+    {"soil", PV_P_FILE, "paper", PV_U_NONE, 1, 0, PV_SOIL_PRESETS "|" PV_SITE_PRESETS,
+     "soil preset, layered site preset (from site-paper on) or site file (docs/SITES.md)"},
     {"mu", PV_P_DOUBLE, "", PV_U_STRESS, PV_SOIL_MU_MIN, PV_SOIL_MU_MAX, NULL, "shear modulus of the skeleton (preset)"},
     {"nu", PV_P_DOUBLE, "", PV_U_NONE, PV_SOIL_NU_MIN, PV_SOIL_NU_MAX, NULL, "drained Poisson's ratio (preset)"},
     {"rho", PV_P_DOUBLE, "", PV_U_DENSITY, PV_SOIL_RHO_MIN, PV_SOIL_RHO_MAX, NULL, "soil density, read as rho_reading says (preset)"},
