@@ -93,10 +93,12 @@ $(B)/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(PV_CPPFLAGS) $(CPPFLAGS) $(PV_CFLAGS) $(CFLAGS) $(PV_VARIANT_CFLAGS) $(PV_VERSION_FLAGS) $(PV_CX_FLAGS) -MMD -MP -c $< -o $@
 
-# the half-space's complex arithmetic: moduli from 1e-12 to 1e12, so the
+# the ground's complex arithmetic: moduli from 1e-12 to 1e12, so the
 # textbook division (no rescaling, no Annex G special cases) is safe and
-# inlined instead of a libgcc call per operation (measured in make bench)
-$(B)/lib/ground/halfspace.o $(B)/lib/ground/projection.o $(B)/lib/ground/layered.o: PV_CX_FLAGS = -fcx-limited-range
+# inlined instead of a libgcc call per operation (measured in make bench);
+# every file of the media, their waves, solver and kinds, and the projection
+CX_LIMITED  := medium waves smallsolve groundfreq green halfspace layered projection
+$(CX_LIMITED:%=$(B)/lib/ground/%.o): PV_CX_FLAGS = -fcx-limited-range
 
 $(VERSION_OBJ): $(VERSION_H)
 $(VERSION_OBJ): PV_VERSION_FLAGS = -include $(VERSION_H)

@@ -64,10 +64,10 @@ static double slowest_cs(const pv_site *s, int fastest)
 }
 
 /* |u_z/t_z| at the surface for wave number k (rotated frame). */
-static double compliance(const pv_hs_freq *hf, pv_hydraulic hyd, double k)
+static double compliance(const pv_ground_freq *hf, pv_hydraulic hyd, double k)
 {
     double complex A[3][3], sh;
-    pv_hs_green_rotated(hf, hyd, k, 0.0, A, &sh);
+    pv_green_rotated(hf, hyd, k, 0.0, A, &sh);
     return cabs(A[1][1]);
 }
 
@@ -76,7 +76,7 @@ typedef struct {
 } mode;
 
 /* The peaks of |G|(k) on the log grid, sorted from the slowest (largest k). */
-static int find_modes(const pv_hs_freq *hf, pv_hydraulic hyd, double k0, double k1, int nk, int maxm,
+static int find_modes(const pv_ground_freq *hf, pv_hydraulic hyd, double k0, double k1, int nk, int maxm,
                       double *g, double *kk, mode *out)
 {
     double r = pow(k1 / k0, 1.0 / (nk - 1));
@@ -147,7 +147,7 @@ int main(int argc, char **argv)
     for (int i = 0; i < nf; i++) {
         double f = nf > 1 ? fmin + (fmax - fmin) * i / (nf - 1) : fmin, w = 2 * M_PI * f;
         fs[i] = f;
-        pv_hs_freq hf;
+        pv_ground_freq hf;
         pv_layers_freq L;
         if (pv_layers_freq_init(&L, &site, w, &hf, &err)) pv_tool_die(&tool, &err);
         int n = find_modes(&hf, hyd, w / cmax, w / cmin, nk, maxm, g, kk, ms);

@@ -129,9 +129,9 @@ static int compute_raw(const job *jb, double q, double complex *out, pv_err *err
 {
     const pv_ground_case *gc = &jb->gc;
     double w = jb->fixed_freq ? jb->freq_w : gc->Omega + q * gc->V;
-    pv_hs_freq hf;
+    pv_ground_freq hf;
     pv_layers_freq lay;
-    if (gc->site ? pv_layers_freq_init(&lay, gc->site, w, &hf, err) : pv_hs_freq_init(&hf, &gc->soil, w, err))
+    if (gc->site ? pv_layers_freq_init(&lay, gc->site, w, &hf, err) : pv_halfspace_init(&hf, &gc->soil, w, err))
         return -1;
     double complex (*A)[3][3] = malloc(jb->nz * sizeof *A);
     double complex *sh = malloc(jb->nz * sizeof *sh);
@@ -144,10 +144,10 @@ static int compute_raw(const job *jb, double q, double complex *out, pv_err *err
     for (int h = 0; h < gc->nhyd; h++)
         for (size_t ip = 0; ip < jb->np; ip++) {
             double p = jb->praw[ip];
-            pv_hs_green_rotated_depths(&hf, gc->hyd[h], hypot(q, p), jb->nz, jb->zraw, A, sh);
+            pv_green_rotated_depths(&hf, gc->hyd[h], hypot(q, p), jb->nz, jb->zraw, A, sh);
             for (size_t iz = 0; iz < jb->nz; iz++) {
                 double complex G[4][4];
-                pv_hs_rotate(q, p, (const double complex(*)[3])A[iz], sh[iz], G);
+                pv_green_rotate(q, p, (const double complex(*)[3])A[iz], sh[iz], G);
                 double complex *o = out + 16 * (ip + jb->np * (iz + jb->nz * h));
                 for (int i = 0; i < 4; i++)
                     for (int j = 0; j < 4; j++) o[4 * i + j] = G[i][j];

@@ -6,14 +6,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "layered.h"
 
 #define DEG 16
 #define NP (DEG + 1) /* Chebyshev points of the second kind per interval */
 #define NTAIL 3      /* trailing coefficients tested: both parities and one more */
 
 struct pv_green_table {
-    pv_hs_freq hf; /* the ground (its layers through hf.lay), evaluated exactly */
+    pv_ground_freq hf; /* the ground, evaluated exactly (hf.tab NULL) */
     double q, z, P, tol;
     int nhyd, flux, nv; /* nv complex values per point */
     pv_hydraulic hyd[PV_HYD_COUNT];
@@ -47,7 +46,7 @@ static void value_groups(int nhyd, int flux, int *grp)
 static void exact_values(const pv_green_table *T, double p, double *out)
 {
     double complex A[PV_HYD_COUNT][3][3], sh, Fr[PV_HYD_COUNT][3];
-    pv_hs_green_rotated_cases(&T->hf, T->nhyd, T->hyd, hypot(T->q, p), T->z, A, &sh, T->flux ? Fr : NULL);
+    pv_green_rotated_cases(&T->hf, T->nhyd, T->hyd, hypot(T->q, p), T->z, A, &sh, T->flux ? Fr : NULL);
     double complex *o = (double complex *)out;
     int v = 0;
     for (int h = 0; h < T->nhyd; h++)
@@ -111,7 +110,7 @@ static double tail_ratio(const pv_green_table *T, const double *vals)
      * the flux per traction on a sealed one) round-off is all there is:
      * pressure per traction (dimensionless) is measured against 1e-2, the
      * flux per traction against w times the displacement per traction */
-    double w = fabs(T->hf.omega);
+    double w = fabs(T->hf.top.omega);
     for (int h = 0; h < T->nhyd; h++) {
         scale[4 * h + 2] = fmax(scale[4 * h + 2], 1e-2);
         if (T->flux) scale[4 * T->nhyd + 1 + 2 * h] = fmax(scale[4 * T->nhyd + 1 + 2 * h], w * scale[4 * h]);
@@ -185,11 +184,11 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-pv_green_table *pv_green_table_build(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+pv_green_table *pv_green_table_build(const pv_ground_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                                      double z, int flux, double P, double tol, const pv_quad *const *quads,
                                      size_t nquad, pv_err *err)
 {
-    if (hf->is_static || nhyd < 1 || nhyd > PV_HYD_COUNT || !(P > 0) || !(tol > 0)) {
+    if (hf->top.is_static || nhyd < 1 || nhyd > PV_HYD_COUNT || !(P > 0) || !(tol > 0)) {
         pv_fail(err, PV_ERR_USAGE, "the kernel table needs w != 0, 1 to %d cases, P > 0 and tol > 0", PV_HYD_COUNT);
         return NULL;
     }
@@ -224,13 +223,12 @@ pv_green_table *pv_green_table_build(const pv_hs_freq *hf, int nhyd, const pv_hy
 
     /* first breakpoints: where each medium's P, S and Rayleigh wave numbers
      * meet the p axis (Re sqrt(k^2 - q^2)), then octaves above the largest */
-    const pv_layers_freq *L = hf->lay;
-    double bp[3 * (PV_SITE_LAYERS_MAX + 1) + 80];
+    double bp[3 * PV_GROUND_MEDIA_MAX + 80];
     int nb = 0;
     double kmax = fabs(q);
     bp[nb++] = 0.0;
-    for (int i = 0; i <= (L ? L->nl : 0); i++) {
-        const pv_hs_freq *m = L ? &L->f[i] : hf;
+    for (int i = 0; i < pv_ground_media(hf); i++) {
+        const pv_medium *m = pv_ground_medium(hf, i);
         double complex ks = csqrt(m->L2[2]);
         double nu = creal(m->lambda) / (2.0 * creal(m->lambda + m->mu));
         double complex kc[3] = {csqrt(m->L2[0]), ks, pv_rayleigh_from_s(ks, nu)};

@@ -15,18 +15,17 @@
 #include <complex.h>
 #include <stddef.h>
 
-#include "halfspace.h"
+#include "groundfreq.h"
 #include "projection.h"
 
 typedef struct pv_green_table pv_green_table;
 
-/* Tabulates the ground of hf (a half-space, or a layered site through
- * hf->lay; w != 0) at q and depth z for
+/* Tabulates the ground hf (any kind, groundfreq.h; w != 0) at q and depth z for
  * the nhyd cases (with their surface flux if flux, z = 0), on p in [0, P].
  * quads (nquad of them, each sorted) are the nodes that will ask: a
  * stretch of p is tabulated only with fewer exact evaluations than half of
  * the nodes in it. Returns NULL (and sets err) on failure of memory. */
-pv_green_table *pv_green_table_build(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+pv_green_table *pv_green_table_build(const pv_ground_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                                      double z, int flux, double P, double tol, const pv_quad *const *quads,
                                      size_t nquad, pv_err *err);
 void pv_green_table_free(pv_green_table *T);

@@ -40,7 +40,7 @@ size_t pv_ground_receivers_len(const pv_ground_case *gc)
 /* The surface receivers' nodes, built once for the surface table and the
  * projection: the footprint's Q where it serves (own[r] left empty); depth
  * receivers' are left to the projection (rq[r] NULL). */
-static int receiver_quads(const pv_ground_case *gc, const pv_hs_freq *hf, double q, const pv_quad *Q, pv_quad *own,
+static int receiver_quads(const pv_ground_case *gc, const pv_ground_freq *hf, double q, const pv_quad *Q, pv_quad *own,
                           const pv_quad **rq, pv_err *err)
 {
     for (size_t r = 0; r < gc->nr; r++) {
@@ -54,7 +54,7 @@ static int receiver_quads(const pv_ground_case *gc, const pv_hs_freq *hf, double
 
 /* The ground's surface table at q, paid for by the nodes that will ask at
  * z = 0: the footprint's and the surface receivers' own (rq; NULL: none). */
-static pv_green_table *surface_table(const pv_ground_case *gc, const pv_hs_freq *hf, double q, const pv_quad *Q,
+static pv_green_table *surface_table(const pv_ground_case *gc, const pv_ground_freq *hf, double q, const pv_quad *Q,
                                      const pv_quad *const *rq, int nrun, const pv_hydraulic *hyd, int flux,
                                      pv_err *err)
 {
@@ -80,9 +80,9 @@ int pv_ground_at(const pv_ground_case *gc, double q, double complex *C, double c
     if (w == 0.0 && q == 0.0)
         return pv_fail(err, PV_ERR_USAGE, "q = 0 with w = 0: the static line load diverges; the q "
                                           "grid must avoid q = 0 for a constant load");
-    pv_hs_freq hf;
+    pv_ground_freq hf;
     pv_layers_freq lay;
-    if (gc->site ? pv_layers_freq_init(&lay, gc->site, w, &hf, err) : pv_hs_freq_init(&hf, &gc->soil, w, err))
+    if (gc->site ? pv_layers_freq_init(&lay, gc->site, w, &hf, err) : pv_halfspace_init(&hf, &gc->soil, w, err))
         return -1;
     pv_quad Q; /* the footprint's nodes; receivers off it build their own */
     if (pv_quad_build(&Q, &hf, q, 0.0, &gc->proj, err)) return -1;
@@ -115,7 +115,7 @@ int pv_ground_at(const pv_ground_case *gc, double q, double complex *C, double c
     }
     /* with a table, the surface receivers' own nodes once: it counts them and
      * the projection uses them */
-    int tabulate = gc->interp > 0 && !hf.is_static;
+    int tabulate = gc->interp > 0 && !hf.top.is_static;
     size_t nrq = R && tabulate ? gc->nr : 0;
     pv_quad *own = calloc(nrq + 1, sizeof *own);
     const pv_quad **rq = calloc(nrq + 1, sizeof *rq);

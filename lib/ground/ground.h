@@ -3,6 +3,7 @@
 #ifndef PV_GROUND_H
 #define PV_GROUND_H
 
+#include "halfspace.h"
 #include "layered.h"
 #include "projection.h"
 

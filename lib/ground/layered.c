@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cnum.h"
+#include "smallsolve.h"
 #include "waves.h"
 
 int pv_site_check(const pv_site *s, pv_err *err)
@@ -24,7 +25,9 @@ int pv_site_check(const pv_site *s, pv_err *err)
     return pv_soil_check(&s->half, err);
 }
 
-int pv_layers_freq_init(pv_layers_freq *L, const pv_site *s, double omega, pv_hs_freq *top, pv_err *err)
+static const pv_ground_kind layered_kind;
+
+int pv_layers_freq_init(pv_layers_freq *L, const pv_site *s, double omega, pv_ground_freq *g, pv_err *err)
 {
     if (pv_site_check(s, err)) return -1;
     if (omega == 0.0)
@@ -34,11 +37,13 @@ int pv_layers_freq_init(pv_layers_freq *L, const pv_site *s, double omega, pv_hs
     double z = 0;
     for (int i = 0; i <= s->nl; i++) {
         L->ztop[i] = z;
-        if (pv_hs_freq_init(&L->f[i], i < s->nl ? &s->layer[i] : &s->half, omega, err)) return -1;
+        if (pv_medium_init(&L->f[i], i < s->nl ? &s->layer[i] : &s->half, omega, err)) return -1;
         if (i < s->nl) z += s->h[i];
     }
-    *top = L->f[0];
-    top->lay = L;
+    memset(g, 0, sizeof *g);
+    g->top = L->f[0];
+    g->kind = &layered_kind;
+    g->model = L;
     return 0;
 }
 
@@ -157,9 +162,9 @@ static double complex prepare_media(const pv_layers_freq *L, double k, medium *m
     return sh_recursion(L, md);
 }
 
-/* The hydraulic row of the case on a state (halfspace.c's hyd_row; mixed runs
- * as its drained base). */
-static double complex hyd_row_state(const pv_hs_freq *top, pv_hydraulic hyd, const double complex s[6])
+/* The hydraulic row of the case on a state (medium.h's surface conditions;
+ * mixed runs as its drained base). */
+static double complex hyd_row_state(const pv_medium *top, pv_hydraulic hyd, const double complex s[6])
 {
     switch (hyd) {
     case PV_HYD_IMPERMEABLE: return s[5];
@@ -174,7 +179,7 @@ static double complex hyd_row_state(const pv_hs_freq *top, pv_hydraulic hyd, con
 static void solve_psv(const pv_layers_freq *L, const medium *md, pv_hydraulic hyd, size_t nz,
                       const double *z, double complex (*A)[3][3], double complex Fr[3])
 {
-    const pv_hs_freq *top = &L->f[0];
+    const pv_medium *top = &L->f[0];
     const medium *m0 = &md[0];
     int n0 = m0->n;
     /* surface: sigma_rz(0) = -t_r, sigma_zz(0) = -t_z, the hydraulic row = h */
@@ -267,3 +272,40 @@ void pv_layers_green_cases(const pv_layers_freq *L, int nhyd, const pv_hydraulic
     for (int h = 0; h < nhyd; h++) solve_psv(L, md, hyd[h], 1, &z, A + h, Fr ? Fr[h] : NULL);
     solve_sh(L, md, Z0, 1, &z, sh);
 }
+
+/* The layered site as a kind of ground (groundfreq.h). */
+static const pv_layers_freq *site_of(const pv_ground_freq *g) { return g->model; }
+
+static int ly_media(const pv_ground_freq *g) { return site_of(g)->nl + 1; }
+
+static const pv_medium *ly_medium(const pv_ground_freq *g, int i)
+{
+    const pv_layers_freq *L = site_of(g);
+    return i >= 0 && i <= L->nl ? &L->f[i] : NULL;
+}
+
+static void ly_cases(const pv_ground_freq *g, int nhyd, const pv_hydraulic *hyd, double k, double z,
+                     double complex (*A)[3][3], double complex *sh, double complex (*Fr)[3])
+{
+    pv_layers_green_cases(site_of(g), nhyd, hyd, k, z, A, sh, Fr);
+}
+
+static void ly_depths(const pv_ground_freq *g, pv_hydraulic hyd, double k, size_t nz, const double *z,
+                      double complex (*A)[3][3], double complex *sh)
+{
+    pv_layers_green_rotated(site_of(g), hyd, k, nz, z, A, sh);
+}
+
+/* The layered site has no derivatives: loud NaNs for order > 0. */
+static void ly_deriv(const pv_ground_freq *g, pv_hydraulic hyd, double k, double z, int order,
+                     double complex A[3][3], double complex *sh)
+{
+    pv_layers_green_rotated(site_of(g), hyd, k, 1, &z, (double complex(*)[3][3])A, sh);
+    if (order > 0) {
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) A[i][j] = NAN;
+        if (sh) *sh = NAN;
+    }
+}
+
+static const pv_ground_kind layered_kind = {"layered", ly_media, ly_medium, ly_cases, ly_depths, ly_deriv};

@@ -121,7 +121,7 @@ void pv_mixed_blocks_free(pv_mixed_blocks *B)
     memset(B, 0, sizeof *B);
 }
 
-int pv_mixed_project(const pv_hs_freq *hf, double q, const pv_quad *Q, const pv_proj_opts *o,
+int pv_mixed_project(const pv_ground_freq *hf, double q, const pv_quad *Q, const pv_proj_opts *o,
                      const pv_mixed_nodes *kept_nodes, pv_mixed_blocks *B, pv_err *err)
 {
     const int M = o->M, K = B->K;
@@ -161,7 +161,7 @@ int pv_mixed_project(const pv_hs_freq *hf, double q, const pv_quad *Q, const pv_
                 G = (const double complex(*)[4])kept_nodes->G[at];
                 Fh = kept_nodes->Fh[at];
             } else {
-                pv_hs_green_cases_flux(hf, 1, &perm, q, p, &Gn, &Fh);
+                pv_green_cases_flux(hf, 1, &perm, q, p, &Gn, &Fh);
             }
             double *ph = pT + (size_t)t * K;
             pv_pressure_transforms(K, a, p, ph);
@@ -186,7 +186,7 @@ int pv_mixed_project(const pv_hs_freq *hf, double q, const pv_quad *Q, const pv_
         cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, M, ng, nb, 1.0, gT, M, Eg, ng, 1.0, Og, ng);
         cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, K, nh, nb, 1.0, pT, K, Eh, nh, 1.0, Oh, nh);
     }
-    const double complex iw = I * hf->omega;
+    const double complex iw = I * hf->top.omega;
     for (int m = 0; m < M; m++)
         for (int k = 0; k < K; k++) {
             const double *of = Of + (size_t)m * nf, *og = Og + (size_t)m * ng;
@@ -208,7 +208,7 @@ int pv_mixed_project(const pv_hs_freq *hf, double q, const pv_quad *Q, const pv_
     free(fT); free(gT); free(pT); free(Ef); free(Eg); free(Eh); free(Of); free(Og); free(Oh);
     /* the flux-pressure tail beyond P: F ~ F(P) p / P */
     double complex G[4][4], F[4];
-    pv_hs_green_surface_flux(hf, PV_HYD_PERMEABLE, q, Q->P, G, F);
+    pv_green_surface_flux(hf, PV_HYD_PERMEABLE, q, Q->P, G, F);
     double complex slope = F[PV_TH] / Q->P;
     for (int k = 0; k < K; k++)
         for (int k2 = 0; k2 < K; k2++)

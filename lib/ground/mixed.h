@@ -58,7 +58,7 @@ typedef struct {
 /* Fills B's compliance blocks for one q; kept (may be NULL: evaluated
  * here) serves the footprint's nodes. B's receiver columns Rp come from
  * pv_project_receivers_pressure (projection.h) on the receivers' nodes. */
-int pv_mixed_project(const pv_hs_freq *hf, double q, const pv_quad *Q, const pv_proj_opts *o,
+int pv_mixed_project(const pv_ground_freq *hf, double q, const pv_quad *Q, const pv_proj_opts *o,
                      const pv_mixed_nodes *kept, pv_mixed_blocks *B, pv_err *err);
 
 /* On the surface the pore pressure is P_s itself (0 off the footprint): the

@@ -11,7 +11,6 @@
  * real-by-complex matrix products. */
 #include "projection.h"
 #include "mixed.h"
-#include "layered.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -88,7 +87,7 @@ void pv_quad_free(pv_quad *Q)
     memset(Q, 0, sizeof *Q);
 }
 
-int pv_quad_build(pv_quad *Q, const pv_hs_freq *hf, double q, double ymax, const pv_proj_opts *o,
+int pv_quad_build(pv_quad *Q, const pv_ground_freq *hf, double q, double ymax, const pv_proj_opts *o,
                   pv_err *err)
 {
     memset(Q, 0, sizeof *Q);
@@ -97,10 +96,10 @@ int pv_quad_build(pv_quad *Q, const pv_hs_freq *hf, double q, double ymax, const
     double pM = (o->M - 1) * M_PI / a;
     /* the kernel's own wave numbers: fast P, S and (approximately) Rayleigh,
      * of every medium of a layered site (its surface waves lie among them) */
-    double complex kc[3 * (PV_SITE_LAYERS_MAX + 1)];
+    double complex kc[3 * PV_GROUND_MEDIA_MAX];
     int nk = 0;
-    for (int i = 0; i <= (hf->lay ? hf->lay->nl : 0); i++) {
-        const pv_hs_freq *m = hf->lay ? &hf->lay->f[i] : hf;
+    for (int i = 0; i < pv_ground_media(hf); i++) {
+        const pv_medium *m = pv_ground_medium(hf, i);
         kc[nk++] = csqrt(m->L2[0]);
         kc[nk++] = csqrt(m->L2[2]);
         double nu = creal(m->lambda) / (2.0 * creal(m->lambda + m->mu));
@@ -164,13 +163,13 @@ static inline size_t idx(int M, int c, int m) { return (size_t)c * M + m; }
 /* Node chunk of the projection sums: keeps the weight matrices in cache. */
 #define CHUNK 512
 
-int pv_project_compliance(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+int pv_project_compliance(const pv_ground_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                           const pv_quad *Q, const pv_proj_opts *o, double complex *Cout, pv_err *err)
 {
     return pv_project_compliance_keep(hf, nhyd, hyd, q, Q, o, Cout, NULL, NULL, err);
 }
 
-int pv_project_compliance_keep(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+int pv_project_compliance_keep(const pv_ground_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                                const pv_quad *Q, const pv_proj_opts *o, double complex *Cout,
                                double complex (*Gkeep)[4][4], double complex *Fhkeep, pv_err *err)
 {
@@ -200,8 +199,8 @@ int pv_project_compliance_keep(const pv_hs_freq *hf, int nhyd, const pv_hydrauli
             double p = Q->p[n0 + t], s = sin(p * a);
             pt[t] = p;
             ws2[t] = Q->w[n0 + t] / M_PI * s * s;
-            if (Fhkeep) pv_hs_green_cases_flux(hf, nhyd, hyd, q, p, Gf, Fhkeep + (n0 + t) * (size_t)nhyd);
-            else pv_hs_green_cases(hf, nhyd, hyd, q, p, 0.0, Gf);
+            if (Fhkeep) pv_green_cases_flux(hf, nhyd, hyd, q, p, Gf, Fhkeep + (n0 + t) * (size_t)nhyd);
+            else pv_green_cases(hf, nhyd, hyd, q, p, 0.0, Gf);
             if (Gkeep) memcpy(Gkeep[(n0 + t) * (size_t)nhyd], Gf, (size_t)nhyd * sizeof *Gf);
             for (int h = 0; h < nhyd; h++) {
                 for (int c = 0; c < NE; c++) Ge[(size_t)t * ce + h * NE + c] = Gf[h][comp_i[even_c[c]]][comp_j[even_c[c]]];
@@ -244,7 +243,7 @@ int pv_project_compliance_keep(const pv_hs_freq *hf, int nhyd, const pv_hydrauli
     }
     /* tail beyond P: G ~ G(P) (P/p)^nu, s^2 ~ 1/2 on average */
     double P = Q->P;
-    pv_hs_green_cases(hf, nhyd, hyd, q, P, 0.0, Gf);
+    pv_green_cases(hf, nhyd, hyd, q, P, 0.0, Gf);
     for (int h = 0; h < nhyd; h++)
         for (int m = 0; m < M; m++) {
             double A = (m * M_PI / a) * (m * M_PI / a);
@@ -318,7 +317,7 @@ int pv_project_compliance_keep(const pv_hs_freq *hf, int nhyd, const pv_hydrauli
 /* Receiver r integrates G(q, p, z_r) phi_jm(p) e^{i p y_r}; its own panels
  * follow the oscillation of e^{i p y_r} and stop where exp(-p z_r) has decayed
  * below 1e-13 (a depth receiver needs far fewer nodes than the footprint). */
-int pv_receiver_quad(const pv_hs_freq *hf, double q, const pv_quad *Q, const pv_proj_opts *o,
+int pv_receiver_quad(const pv_ground_freq *hf, double q, const pv_quad *Q, const pv_proj_opts *o,
                      const pv_receiver *r, pv_quad *Qr, pv_err *err)
 {
     pv_proj_opts ro = *o;
@@ -328,7 +327,7 @@ int pv_receiver_quad(const pv_hs_freq *hf, double q, const pv_quad *Q, const pv_
     return 1; /* the footprint nodes serve */
 }
 
-int pv_project_receivers(const pv_hs_freq *hf, pv_hydraulic hyd, double q, const pv_quad *Q,
+int pv_project_receivers(const pv_ground_freq *hf, pv_hydraulic hyd, double q, const pv_quad *Q,
                          const pv_proj_opts *o, size_t nr, const pv_receiver *rc,
                          double complex *R, pv_err *err)
 {
@@ -363,7 +362,7 @@ void pv_mode_transforms(int M, double a, double p, double *f, double *ig)
  * j in (x, z) (16 reals) and for j = y (8 reals); F[t][m] = f_m(p),
  * Gm[t][m] = i g_m(p) (real). The sums over nodes are then two real matrix
  * products per case, R_ij(m) = sum_t A[t][i][j] F[t][m] (likewise for y). */
-int pv_project_receivers_cases(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+int pv_project_receivers_cases(const pv_ground_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                                const pv_quad *Q, const pv_proj_opts *o, size_t nr,
                                const pv_receiver *rc, const double complex (*Gkeep)[4][4],
                                double complex *R, pv_err *err)
@@ -371,7 +370,7 @@ int pv_project_receivers_cases(const pv_hs_freq *hf, int nhyd, const pv_hydrauli
     return pv_project_receivers_pressure(hf, nhyd, hyd, q, Q, NULL, o, nr, rc, Gkeep, NULL, R, err);
 }
 
-int pv_project_receivers_pressure(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+int pv_project_receivers_pressure(const pv_ground_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                                   const pv_quad *Q, const pv_quad *const *rq, const pv_proj_opts *o, size_t nr,
                                   const pv_receiver *rc, const double complex (*Gkeep)[4][4],
                                   const pv_receivers_pressure *rp, double complex *R, pv_err *err)
@@ -411,7 +410,7 @@ int pv_project_receivers_pressure(const pv_hs_freq *hf, int nhyd, const pv_hydra
                 double p = Qr->p[n];
                 const double complex (*G)[4][4] = Gc;
                 if (kept) G = Gkeep + n * (size_t)nhyd; /* the compliance's own G */
-                else pv_hs_green_cases(hf, nhyd, hyd, q, p, z, Gc);
+                else pv_green_cases(hf, nhyd, hyd, q, p, z, Gc);
                 double w = Qr->w[n] / M_PI, cy = cos(p * y), sy = sin(p * y);
                 s_over_D_all(M, a, p, sin(p * a), sm);
                 double *f = F + (size_t)t * M, *g = Gm + (size_t)t * M;

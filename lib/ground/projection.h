@@ -10,7 +10,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "halfspace.h"
+#include "green.h"
 
 typedef struct {
     double a;          /* footprint half-width a_e, m */
@@ -30,7 +30,7 @@ typedef struct {
 /* Builds Gauss-Legendre panels on [0, P]: widths set by the footprint and
  * receiver oscillations and graded towards the wave numbers where the kernel
  * varies fast (Rayleigh pole, branch points). ymax: largest receiver offset. */
-int pv_quad_build(pv_quad *Q, const pv_hs_freq *hf, double q, double ymax,
+int pv_quad_build(pv_quad *Q, const pv_ground_freq *hf, double q, double ymax,
                   const pv_proj_opts *o, pv_err *err);
 void pv_quad_free(pv_quad *Q);
 
@@ -55,20 +55,20 @@ static inline size_t pv_proj_size(int M) { return 3 * (size_t)M; }
  * modal traction amplitude T_{jm}. Tails beyond Q->P are added from the
  * kernel's 1/k asymptote. For nhyd hydraulic cases at once (the waves are
  * shared), C holds nhyd blocks of N*N values. */
-int pv_project_compliance(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+int pv_project_compliance(const pv_ground_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                           const pv_quad *Q, const pv_proj_opts *o, double complex *C, pv_err *err);
 
 /* The same, keeping G(q, p_n, z = 0) of every node n and case h in
  * Gkeep[n * nhyd + h] (Q->n * nhyd entries) for the surface receivers and,
  * if Fhkeep is not NULL, the surface flux of the hydraulic input in
  * Fhkeep[n * nhyd + h] (for the mixed surface). */
-int pv_project_compliance_keep(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+int pv_project_compliance_keep(const pv_ground_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                                const pv_quad *Q, const pv_proj_opts *o, double complex *C,
                                double complex (*Gkeep)[4][4], double complex *Fhkeep, pv_err *err);
 
 /* Receiver functions R[((r * 4 + i) * N) + (j,m)]: response i in {ux, uy, uz, pf}
  * at receiver r per unit modal traction T_{jm}. */
-int pv_project_receivers(const pv_hs_freq *hf, pv_hydraulic hyd, double q, const pv_quad *Q,
+int pv_project_receivers(const pv_ground_freq *hf, pv_hydraulic hyd, double q, const pv_quad *Q,
                          const pv_proj_opts *o, size_t nr, const pv_receiver *rc,
                          double complex *R, pv_err *err);
 
@@ -76,7 +76,7 @@ int pv_project_receivers(const pv_hs_freq *hf, pv_hydraulic hyd, double q, const
  * the waves are shared), reading G at surface receivers that share the
  * footprint nodes from Gkeep as pv_project_compliance_keep left it (NULL:
  * evaluate it). */
-int pv_project_receivers_cases(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+int pv_project_receivers_cases(const pv_ground_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                                const pv_quad *Q, const pv_proj_opts *o, size_t nr,
                                const pv_receiver *rc, const double complex (*Gkeep)[4][4],
                                double complex *R, pv_err *err);
@@ -93,7 +93,7 @@ typedef struct {
 /* rq (may be NULL) gives receiver r's nodes as pv_receiver_quad would (Q
  * itself where the footprint's serve); where it or rq[r] is NULL they are
  * built here. */
-int pv_project_receivers_pressure(const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
+int pv_project_receivers_pressure(const pv_ground_freq *hf, int nhyd, const pv_hydraulic *hyd, double q,
                                   const pv_quad *Q, const pv_quad *const *rq, const pv_proj_opts *o, size_t nr,
                                   const pv_receiver *rc, const double complex (*Gkeep)[4][4],
                                   const pv_receivers_pressure *rp, double complex *R, pv_err *err);
@@ -101,7 +101,7 @@ int pv_project_receivers_pressure(const pv_hs_freq *hf, int nhyd, const pv_hydra
 /* The nodes a receiver integrates on: 1 if the footprint's Q serves it (a
  * surface receiver on the footprint), else 0 with its own panels in Qr (to
  * be freed), -1 on error. */
-int pv_receiver_quad(const pv_hs_freq *hf, double q, const pv_quad *Q, const pv_proj_opts *o,
+int pv_receiver_quad(const pv_ground_freq *hf, double q, const pv_quad *Q, const pv_proj_opts *o,
                      const pv_receiver *r, pv_quad *Qr, pv_err *err);
 
 /* f_m(p) and i g_m(p) (real) for m = 0 .. M-1 at once (one sin(p a)). */

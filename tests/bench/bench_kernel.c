@@ -15,14 +15,14 @@
 
 /* Median time per point of G(q, p) at the surface, one case, over n points
  * p = 0.001 + i dp; acc collects a checksum so the loop is not removed. */
-static double time_points(const pv_hs_freq *hf, double q, int n, double dp, int reps, double complex *acc)
+static double time_points(const pv_ground_freq *hf, double q, int n, double dp, int reps, double complex *acc)
 {
     double t[16];
     double complex G[4][4];
     for (int r = 0; r < reps; r++) {
         double t0 = bench_now();
         for (int i = 0; i < n; i++) {
-            pv_hs_green(hf, PV_HYD_IMPERMEABLE, q, 0.001 + dp * i, 0.0, G);
+            pv_green(hf, PV_HYD_IMPERMEABLE, q, 0.001 + dp * i, 0.0, G);
             *acc += G[2][2];
         }
         t[r] = bench_now() - t0;
@@ -40,9 +40,9 @@ int main(void)
     const int reps = 5;
 
     /* 1. kernel evaluations per second: G(q, p) at the surface, one case */
-    pv_hs_freq hf;
+    pv_ground_freq hf;
     double q = 0.5;
-    pv_hs_freq_init(&hf, &s, q * V, &e);
+    pv_halfspace_init(&hf, &s, q * V, &e);
     int nev = 200000;
     double complex acc = 0;
     double tk = time_points(&hf, q, nev, 1e-4, reps, &acc);
@@ -59,7 +59,7 @@ int main(void)
             site.layer[i] = s;
         }
         pv_layers_freq L;
-        pv_hs_freq hl;
+        pv_ground_freq hl;
         pv_layers_freq_init(&L, &site, q * V, &hl, &e);
         double tl = time_points(&hl, q, nev / 10, 1e-3, reps, &acc);
         printf("layered kernel, %d layer%s: %.2f us per point, %.1f times the half-space (goal for 5 layers: 3)\n", nl,
@@ -84,8 +84,8 @@ int main(void)
         /* total and kernel-only times measured back to back, 9 times: the
          * medians of each and of their ratio resist the machine's noise */
         double q1 = 0.5, tt[9], tkk[9], fr[9];
-        pv_hs_freq hq;
-        pv_hs_freq_init(&hq, &s, q1 * V, &e);
+        pv_ground_freq hq;
+        pv_halfspace_init(&hq, &s, q1 * V, &e);
         pv_quad Q;
         pv_quad_build(&Q, &hq, q1, 0.0, &gc.proj, &e);
         double complex Gc[2][4][4];
@@ -95,7 +95,7 @@ int main(void)
             pv_ground_at(&gc, q1, C, NULL, &gs, &e);
             nodes = gs.nodes;
             double t1 = bench_now();
-            for (size_t n = 0; n < Q.n; n++) pv_hs_green_cases(&hq, 2, gc.hyd, q1, Q.p[n], 0.0, Gc);
+            for (size_t n = 0; n < Q.n; n++) pv_green_cases(&hq, 2, gc.hyd, q1, Q.p[n], 0.0, Gc);
             double t2 = bench_now();
             tt[r] = t1 - t0;
             tkk[r] = t2 - t1;

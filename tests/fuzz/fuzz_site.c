@@ -33,10 +33,10 @@ static int pv_fuzz_site(const uint8_t *data, size_t size)
     }
     if (pv_site_check(&s, &err) != 0) abort();
     pv_layers_freq L;
-    pv_hs_freq hf;
+    pv_ground_freq hf;
     if (pv_layers_freq_init(&L, &s, 2 * M_PI * 10, &hf, &err) != 0) abort();
     double complex G[4][4];
-    pv_hs_green(&hf, PV_HYD_PERMEABLE, 0.3, 0.2, 0.5, G);
+    pv_green(&hf, PV_HYD_PERMEABLE, 0.3, 0.2, 0.5, G);
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++)
             if (!isfinite(creal(G[i][j])) || !isfinite(cimag(G[i][j]))) abort();

@@ -57,7 +57,7 @@
  *   hydraulic 0 permeable p_f(0) = h, 1 impermeable w_z(0) = h,
  *             2 impermeable-dpdz D p_f(0) = h.
  * G[i][j] is the state component i in {u_x, u_y, u_z, p_f} at depth z for the
- * unit input j in {t_x, t_y, t_z, h} (as pv_hs_green); for an elastic soil the
+ * unit input j in {t_x, t_y, t_z, h} (as pv_green); for an elastic soil the
  * p_f row and the h column are zero.
  *
  * Scaling: inside the eigen- and BC solves the stress-like components

@@ -256,8 +256,8 @@ static void test_thin_embankment(void)
     double q = 0.4, w = q * S.gc.V;
     result r;
     solve_at(&S, q, &r, &e);
-    pv_hs_freq hf;
-    pv_hs_freq_init(&hf, &S.gc.soil, w, &e);
+    pv_ground_freq hf;
+    pv_halfspace_init(&hf, &S.gc.soil, w, &e);
     double worst = 0;
     for (int k = 0; k < 2; k++) {
         double y = S.rc[k].y, b = S.E.track.strip_b;
@@ -265,7 +265,7 @@ static void test_thin_embankment(void)
         double h = 1e-3;
         for (double p = -300 + h / 2; p < 300; p += h) {
             double complex G[4][4];
-            pv_hs_green(&hf, PV_HYD_IMPERMEABLE, q, p, 0.0, G);
+            pv_green(&hf, PV_HYD_IMPERMEABLE, q, p, 0.0, G);
             double L = sin(p * b) / (p * b);
             direct += G[PV_UZ][PV_TZ] * L * cexp(I * p * y) * h / (2 * M_PI);
         }
@@ -296,8 +296,8 @@ static void test_thin_embankment_mortar(void)
     result r;
     int rc = solve_at(&S, q, &r, &e);
     int np, nr, nI = pv_mortar_sizes(t, S.E.a, S.E.M, &np, &nr);
-    pv_hs_freq hf;
-    pv_hs_freq_init(&hf, &S.gc.soil, w, &e);
+    pv_ground_freq hf;
+    pv_halfspace_init(&hf, &S.gc.soil, w, &e);
     enum { NI = PV_PLATE_MAX + 2 * PV_RAIL_MAX };
     double complex F[NI * NI] = {0};
     const double h = 1e-3, P = 200;
@@ -309,7 +309,7 @@ static void test_thin_embankment_mortar(void)
     for (int i = 0; i < np_; i++) {
         double p = (i + 0.5) * h, B[NI];
         double complex G[4][4];
-        pv_hs_green(&hf, PV_HYD_IMPERMEABLE, q, p, 0.0, G);
+        pv_green(&hf, PV_HYD_IMPERMEABLE, q, p, 0.0, G);
         for (int a1 = 0; a1 < 3; a1++)
             for (int a2 = 0; a2 < 3; a2++) Gs[i][a1][a2] = G[a1][a2];
         pv_mortar_mode(t, M_PI / p, 1, np, nr, B); /* mode 1 over a = pi / p has p_1 = p */
@@ -321,7 +321,7 @@ static void test_thin_embankment_mortar(void)
     }
     { /* beyond P: G ~ G(P) P / p and the averages of the products (as in pv_mortar_tail) */
         double complex G[4][4];
-        pv_hs_green(&hf, PV_HYD_IMPERMEABLE, q, P, 0.0, G);
+        pv_green(&hf, PV_HYD_IMPERMEABLE, q, P, 0.0, G);
         for (int fi = 0; fi < nI; fi++)
             for (int fj = 0; fj < nI; fj++) {
                 if (comp[fi] != comp[fj]) continue;

@@ -25,7 +25,7 @@ typedef struct {
  * a block is zero but for round-off (p_f per traction on a drained surface,
  * the flux per traction on a sealed one) against 1e-2 and w times the
  * displacements, as the table's own test. */
-static double worst_error(const pv_green_table *T, const pv_hs_freq *hf, int nhyd, const pv_hydraulic *hyd,
+static double worst_error(const pv_green_table *T, const pv_ground_freq *hf, int nhyd, const pv_hydraulic *hyd,
                           double q, double P, int n, int flux)
 {
     vals *ex = malloc((size_t)n * sizeof *ex), *tb = malloc((size_t)n * sizeof *tb);
@@ -34,7 +34,7 @@ static double worst_error(const pv_green_table *T, const pv_hs_freq *hf, int nhy
         double p = P * (i + 0.37) / n; /* off the Chebyshev points */
         memset(&ex[i], 0, sizeof ex[i]);
         memset(&tb[i], 0, sizeof tb[i]);
-        pv_hs_green_rotated_cases(hf, nhyd, hyd, hypot(q, p), 0.0, ex[i].A, &ex[i].sh, flux ? ex[i].Fr : NULL);
+        pv_green_rotated_cases(hf, nhyd, hyd, hypot(q, p), 0.0, ex[i].A, &ex[i].sh, flux ? ex[i].Fr : NULL);
         pv_green_table_cases(T, nhyd, hyd, p, tb[i].A, &tb[i].sh, flux ? tb[i].Fr : NULL);
         for (int h = 0; h < nhyd; h++) {
             for (int r = 0; r < 3; r++)
@@ -48,7 +48,7 @@ static double worst_error(const pv_green_table *T, const pv_hs_freq *hf, int nhy
     }
     for (int h = 0; h < nhyd; h++) {
         scale[h][2] = fmax(scale[h][2], 1e-2);
-        fscale[h][0] = fmax(fscale[h][0], fabs(hf->omega) * scale[h][0]);
+        fscale[h][0] = fmax(fscale[h][0], fabs(hf->top.omega) * scale[h][0]);
     }
     double w = 0;
     for (int i = 0; i < n; i++) {
@@ -180,12 +180,12 @@ int main(void)
         for (int iq = 0; iq < 3; iq++)
             for (int f = 0; f < 3; f++) {
                 pv_layers_freq L;
-                pv_hs_freq hf;
+                pv_ground_freq hf;
                 all++;
                 if (s < 3 ? pv_layers_freq_init(&L, &site, 2 * M_PI * fv[f], &hf, &err)
-                          : pv_hs_freq_init(&hf, &hs, 2 * M_PI * fv[f], &err))
+                          : pv_halfspace_init(&hf, &hs, 2 * M_PI * fv[f], &err))
                     continue;
-                int flux = !hf.elastic; /* the mixed surface's flux, on saturated tops */
+                int flux = !hf.top.elastic; /* the mixed surface's flux, on saturated tops */
                 double tols[3] = {1e-12, 1e-9, 1e-6}, *w[3] = {&worst12, &worst9, &worst6};
                 for (int t = 0; t < 3; t++) {
                     pv_green_table *T = pv_green_table_build(&hf, 2, two, qv[iq], 0.0, flux, P, tols[t], qs, 1, &err);
@@ -216,7 +216,7 @@ int main(void)
         pv_site site;
         pv_site_preset("mezher2016", &site);
         pv_layers_freq L;
-        pv_hs_freq hf;
+        pv_ground_freq hf;
         pv_layers_freq_init(&L, &site, 2 * M_PI * 20, &hf, &err);
         pv_quad few = uniform_nodes(P, 30);
         const pv_quad *fq[1] = {&few};

@@ -27,17 +27,17 @@ static pv_soil notes_soil(void)
 static void test_dispersion(void)
 {
     pv_soil s = notes_soil();
-    pv_hs_freq hf;
+    pv_ground_freq hf;
     pv_err e;
     /* low-frequency speeds: w / Re(L) */
     double w = 2 * M_PI * 1e-3;
-    CHECK("notes-init", pv_hs_freq_init(&hf, &s, w, &e) == 0, "%s", e.msg);
-    double cP = w / creal(csqrt(hf.L2[0])), cS = w / creal(csqrt(hf.L2[2]));
+    CHECK("notes-init", pv_halfspace_init(&hf, &s, w, &e) == 0, "%s", e.msg);
+    double cP = w / creal(csqrt(hf.top.L2[0])), cS = w / creal(csqrt(hf.top.L2[2]));
     CHECK_CLOSE("notes-fast-P-speed", cP, 1687.23, 3e-6, 0);
     CHECK_CLOSE("notes-S-speed", cS, 70.888, 2e-5, 0);
     w = 2 * M_PI * 1.0;
-    pv_hs_freq_init(&hf, &s, w, &e);
-    double complex L2s = csqrt(hf.L2[1]);
+    pv_halfspace_init(&hf, &s, w, &e);
+    double complex L2s = csqrt(hf.top.L2[1]);
     CHECK_CLOSE("notes-slow-wavenumber-1Hz", L2s, 2.7858 + 2.7854 * I, 5e-5, 0);
     /* every root satisfies the characteristic equation of Biot's P waves */
     pv_soil ps = paper_soil(1e6);
@@ -45,27 +45,27 @@ static void test_dispersion(void)
     double worst = 0;
     for (int i = 0; i < 5; i++) {
         double om = 2 * M_PI * freqs[i];
-        pv_hs_freq_init(&hf, &ps, om, &e);
-        double complex H = hf.lambda + 2.0 * hf.mu;
-        double complex S2 = (ps.rho - ps.rho_f * hf.theta) * om * om;
-        double complex am = ps.alpha - hf.theta;
+        pv_halfspace_init(&hf, &ps, om, &e);
+        double complex H = hf.top.lambda + 2.0 * hf.top.mu;
+        double complex S2 = (ps.rho - ps.rho_f * hf.top.theta) * om * om;
+        double complex am = ps.alpha - hf.top.theta;
         for (int j = 0; j < 2; j++) {
-            double complex L = hf.L2[j];
-            double complex t1 = (S2 - H * L) * (hf.beta / ps.M - L), t2 = am * am * hf.beta * L;
+            double complex L = hf.top.L2[j];
+            double complex t1 = (S2 - H * L) * (hf.top.beta / ps.M - L), t2 = am * am * hf.top.beta * L;
             worst = pvt_max(worst, cabs(t1 - t2) / (cabs(t1) + cabs(t2)));
             /* both pore-pressure forms agree on the root */
-            double complex pa = (S2 - H * L) / am, pb = ps.M * am * hf.beta * L / (hf.beta - ps.M * L);
+            double complex pa = (S2 - H * L) / am, pb = ps.M * am * hf.top.beta * L / (hf.top.beta - ps.M * L);
             worst = pvt_max(worst, cabs(pa - pb) / cabs(pa));
         }
-        CHECK_CLOSE("paper-L1-L2-difference", hf.L2[0] - hf.L2[1], hf.dL12, 1e-12, 0);
+        CHECK_CLOSE("paper-L1-L2-difference", hf.top.L2[0] - hf.top.L2[1], hf.top.dL12, 1e-12, 0);
     }
     CHECK("biot-characteristic-equation", worst < 1e-9, "worst relative residual %.3g", worst);
     /* diffusive slow wave at low frequency: L2^2 ~ i w b (H + alpha^2 M) / (M H) */
     double om = 2 * M_PI * 1e-3;
-    pv_hs_freq_init(&hf, &ps, om, &e);
+    pv_halfspace_init(&hf, &ps, om, &e);
     double Hd = ps.lambda + 2 * ps.mu;
     double complex diff = I * om * ps.b * (Hd + ps.alpha * ps.alpha * ps.M) / (ps.M * Hd);
-    CHECK_CLOSE("slow-wave-diffusive-limit", hf.L2[1], diff * (1 - 2 * I * ps.delta) / (1 - 2 * I * ps.delta), 0.12, 0);
+    CHECK_CLOSE("slow-wave-diffusive-limit", hf.top.L2[1], diff * (1 - 2 * I * ps.delta) / (1 - 2 * I * ps.delta), 0.12, 0);
 }
 
 /* Classical elastic half-space: G_zz = ks^2 gp / (mu (4 k^2 gp gs - (2k^2 - ks^2)^2)),
@@ -88,12 +88,12 @@ static void test_elastic(void)
     double worst = 0, worst_k = 0;
     double ws[] = {2 * M_PI * 0.01, 2 * M_PI * 5, 2 * M_PI * 50};
     for (int iw = 0; iw < 3; iw++) {
-        pv_hs_freq hf;
-        pv_hs_freq_init(&hf, &s, ws[iw], &e);
+        pv_ground_freq hf;
+        pv_halfspace_init(&hf, &s, ws[iw], &e);
         for (double k = 1e-3; k < 1e4; k *= 1.7) {
             double complex A[3][3], sh;
-            pv_hs_green_rotated(&hf, PV_HYD_PERMEABLE, k, 0.0, A, &sh);
-            double complex ref = elastic_gzz(hf.mu, hf.L2[0], hf.L2[2], k);
+            pv_green_rotated(&hf, PV_HYD_PERMEABLE, k, 0.0, A, &sh);
+            double complex ref = elastic_gzz(hf.top.mu, hf.top.L2[0], hf.top.L2[2], k);
             double err = cabs(A[1][1] - ref) / cabs(ref);
             if (pvt_worse(err, worst)) { worst = err; worst_k = k; }
         }
@@ -104,10 +104,10 @@ static void test_elastic(void)
     double nu = s.lambda / (2 * (s.lambda + s.mu));
     pv_soil sd = s;
     sd.delta = 0;
-    pv_hs_freq hf;
-    pv_hs_freq_init(&hf, &sd, 1e-6, &e);
+    pv_ground_freq hf;
+    pv_halfspace_init(&hf, &sd, 1e-6, &e);
     double complex A[3][3], sh;
-    pv_hs_green_rotated(&hf, PV_HYD_PERMEABLE, 2.0, 0.0, A, &sh);
+    pv_green_rotated(&hf, PV_HYD_PERMEABLE, 2.0, 0.0, A, &sh);
     CHECK_CLOSE("elastic-boussinesq", A[1][1], (1 - nu) / (s.mu * 2.0), 1e-9, 0);
     CHECK_CLOSE("elastic-static-SH", sh, 1 / (s.mu * 2.0), 1e-9, 0);
 }
@@ -119,12 +119,12 @@ static void test_static_biot(void)
         pv_soil s = paper_soil(1e6);
         s.delta = 0;
         double nu = s.lambda / (2 * (s.lambda + s.mu));
-        pv_hs_freq hf;
+        pv_ground_freq hf;
         pv_err e;
-        pv_hs_freq_init(&hf, &s, 1e-9, &e);
+        pv_halfspace_init(&hf, &s, 1e-9, &e);
         double complex A[3][3], sh;
         double k = 1.5;
-        pv_hs_green_rotated(&hf, hyd, k, 0.0, A, &sh);
+        pv_green_rotated(&hf, hyd, k, 0.0, A, &sh);
         char name[64];
         snprintf(name, sizeof name, "boussinesq-drained-%s", pv_hydraulic_name(hyd));
         CHECK_CLOSE(name, A[1][1], (1 - nu) / (s.mu * k), 1e-4, 0);
@@ -144,13 +144,13 @@ static void test_symmetry(void)
             s.elastic = el;
             double pts[][3] = {{0.3, -1.2, 40}, {2.0, 0.7, 300}, {-0.05, 0.02, 3}, {5, 9, 900}};
             for (int i = 0; i < 4; i++) {
-                pv_hs_freq hp, hm;
-                pv_hs_freq_init(&hp, &s, pts[i][2], &e);
-                pv_hs_freq_init(&hm, &s, -pts[i][2], &e);
+                pv_ground_freq hp, hm;
+                pv_halfspace_init(&hp, &s, pts[i][2], &e);
+                pv_halfspace_init(&hm, &s, -pts[i][2], &e);
                 double complex Gp[4][4], Gm[4][4];
                 for (double z = 0; z < 5; z += 2.3) {
-                    pv_hs_green(&hp, hyd, pts[i][0], pts[i][1], z, Gp);
-                    pv_hs_green(&hm, hyd, -pts[i][0], -pts[i][1], z, Gm);
+                    pv_green(&hp, hyd, pts[i][0], pts[i][1], z, Gp);
+                    pv_green(&hm, hyd, -pts[i][0], -pts[i][1], z, Gm);
                     for (int a = 0; a < 4; a++)
                         for (int b = 0; b < 4; b++) {
                             double sc = cabs(Gp[a][b]) + 1e-300;
@@ -164,20 +164,20 @@ static void test_symmetry(void)
 
 /* Residuals of the governing equations (rotated frame) and of the boundary
  * conditions, with analytic z-derivatives of the computed solution. */
-static void residuals(const pv_soil *s, const pv_hs_freq *hf, int hyd, double k, double z,
+static void residuals(const pv_soil *s, const pv_ground_freq *hf, int hyd, double k, double z,
                       double *eq, double *bc)
 {
     double complex A0[3][3], A1[3][3], A2[3][3], sh0, sh1, sh2;
-    pv_hs_green_rotated_deriv(hf, hyd, k, z, 0, A0, &sh0);
-    pv_hs_green_rotated_deriv(hf, hyd, k, z, 1, A1, &sh1);
-    pv_hs_green_rotated_deriv(hf, hyd, k, z, 2, A2, &sh2);
-    double complex mu = hf->mu, lam = hf->lambda, w = hf->omega;
-    double complex th = hf->elastic ? 0 : hf->theta, am = hf->elastic ? 0 : s->alpha - th;
-    double complex S2 = (s->rho - (hf->elastic ? 0 : s->rho_f * th)) * w * w;
+    pv_green_rotated_deriv(hf, hyd, k, z, 0, A0, &sh0);
+    pv_green_rotated_deriv(hf, hyd, k, z, 1, A1, &sh1);
+    pv_green_rotated_deriv(hf, hyd, k, z, 2, A2, &sh2);
+    double complex mu = hf->top.mu, lam = hf->top.lambda, w = hf->top.omega;
+    double complex th = hf->top.elastic ? 0 : hf->top.theta, am = hf->top.elastic ? 0 : s->alpha - th;
+    double complex S2 = (s->rho - (hf->top.elastic ? 0 : s->rho_f * th)) * w * w;
     double complex ik = I * k;
     *eq = 0;
     *bc = 0;
-    int nin = hf->elastic ? 2 : 3;
+    int nin = hf->top.elastic ? 2 : 3;
     for (int j = 0; j < nin; j++) {
         double complex ur = A0[0][j], uz = A0[1][j], pf = A0[2][j];
         double complex ur1 = A1[0][j], uz1 = A1[1][j], pf1 = A1[2][j];
@@ -192,8 +192,8 @@ static void residuals(const pv_soil *s, const pv_hs_freq *hf, int hyd, double k,
             {mu * (ur2 - k * k * ur), (lam + mu) * ik * thv, -am * ik * pf, S2 * ur},
             {mu * (uz2 - k * k * uz), (lam + mu) * thv1, -am * pf1, S2 * uz},
             {0, 0, 0, 0}};
-        if (!hf->elastic) {
-            r[2][0] = s->M / hf->beta * (pf2 - k * k * pf);
+        if (!hf->top.elastic) {
+            r[2][0] = s->M / hf->top.beta * (pf2 - k * k * pf);
             r[2][1] = pf;
             r[2][2] = s->M * am * thv;
         }
@@ -203,8 +203,8 @@ static void residuals(const pv_soil *s, const pv_hs_freq *hf, int hyd, double k,
         double lsc[3][4] = {
             {cabs(mu) * (cabs(ur2) + k * k * cabs(ur)), cabs(lam + mu) * k * thsc, cabs(r[0][2]), cabs(r[0][3])},
             {cabs(mu) * (cabs(uz2) + k * k * cabs(uz)), cabs(lam + mu) * thsc1, cabs(r[1][2]), cabs(r[1][3])},
-            {hf->elastic ? 0 : cabs(s->M / hf->beta) * (cabs(pf2) + k * k * cabs(pf)), cabs(pf),
-             hf->elastic ? 0 : cabs(s->M * am) * thsc, 0}};
+            {hf->top.elastic ? 0 : cabs(s->M / hf->top.beta) * (cabs(pf2) + k * k * cabs(pf)), cabs(pf),
+             hf->top.elastic ? 0 : cabs(s->M * am) * thsc, 0}};
         double sc[3] = {0, 0, 0};
         for (int a = 0; a < 3; a++)
             for (int b = 0; b < 4; b++) sc[a] = pvt_max(sc[a], lsc[a][b]);
@@ -215,18 +215,18 @@ static void residuals(const pv_soil *s, const pv_hs_freq *hf, int hyd, double k,
         }
         if (z == 0.0) {
             /* sigma_rz = mu (u_r' + i k u_z) = -t_r ; sigma_zz = lambda theta + 2 mu u_z' - alpha p = -t_z */
-            double complex srz = mu * (ur1 + ik * uz), szz = lam * thv + 2 * mu * uz1 - (hf->elastic ? 0 : s->alpha) * pf;
+            double complex srz = mu * (ur1 + ik * uz), szz = lam * thv + 2 * mu * uz1 - (hf->top.elastic ? 0 : s->alpha) * pf;
             double scale = cabs(mu * ur1) + cabs(mu * k * uz) + cabs(lam * thv) + cabs(mu * uz1) + cabs(pf) + 1e-300;
             double want_rz = j == 0 ? -1 : 0, want_zz = j == 1 ? -1 : 0;
             *bc = pvt_max(*bc, cabs(srz - want_rz) / pvt_max(scale, 1));
             *bc = pvt_max(*bc, cabs(szz - want_zz) / pvt_max(scale, 1));
-            if (!hf->elastic) {
-                double complex wz = pf1 / hf->beta - th * uz;
-                double w = hf->omega;
+            if (!hf->top.elastic) {
+                double complex wz = pf1 / hf->top.beta - th * uz;
+                double w = hf->top.omega;
                 double complex hv = hyd == PV_HYD_PERMEABLE ? pf : hyd == PV_HYD_IMPERMEABLE ? wz
                                   : hyd == PV_HYD_LEAKY ? I * w * wz - s->chi * pf : pf1;
-                double hs = hyd == PV_HYD_PERMEABLE ? cabs(pf) : hyd == PV_HYD_IMPERMEABLE ? cabs(pf1 / hf->beta) + cabs(th * uz)
-                          : hyd == PV_HYD_LEAKY ? fabs(w) * (cabs(pf1 / hf->beta) + cabs(th * uz)) + s->chi * cabs(pf)
+                double hs = hyd == PV_HYD_PERMEABLE ? cabs(pf) : hyd == PV_HYD_IMPERMEABLE ? cabs(pf1 / hf->top.beta) + cabs(th * uz)
+                          : hyd == PV_HYD_LEAKY ? fabs(w) * (cabs(pf1 / hf->top.beta) + cabs(th * uz)) + s->chi * cabs(pf)
                                                 : cabs(pf1);
                 double want = j == 2 ? 1 : 0;
                 *bc = pvt_max(*bc, cabs(hv - want) / pvt_max(hs, 1));
@@ -247,13 +247,13 @@ static void test_residuals(void)
                 double weq = 0, wbc = 0, wk = 0, ww = 0;
                 const char *wwhat = "";
                 for (double f = 1e-3; f < 2e3; f *= 3.1) {
-                    pv_hs_freq hf;
+                    pv_ground_freq hf;
                     pv_err e;
-                    pv_hs_freq_init(&hf, &s, 2 * M_PI * f, &e);
+                    pv_halfspace_init(&hf, &s, 2 * M_PI * f, &e);
                     /* Past k ~ 30 |L|max the residual sums themselves cancel (the test's
                      * conditioning, not the solution's): the forward-error test
                      * below covers that range. */
-                    double kmax = 30 * sqrt(pvt_max(cabs(hf.L2[2]), cabs(hf.L2[1])));
+                    double kmax = 30 * sqrt(pvt_max(cabs(hf.top.L2[2]), cabs(hf.top.L2[1])));
                     if (!isfinite(kmax)) weq = NAN; /* no k loop would run: fail, not pass */
                     for (double k = 0; k < kmax; k = k ? k * 2.9 : 1e-4) {
                         double zs[] = {0.0, 0.37, 4.0};
@@ -306,10 +306,10 @@ static qc qdet3(qc m[3][3])
     return qadd(qsub(a, b), c);
 }
 
-static void naive_quad(const pv_hs_freq *hf, int hyd, double k, qc A[3][3])
+static void naive_quad(const pv_ground_freq *hf, int hyd, double k, qc A[3][3])
 {
-    qc I1 = {0, 1}, mu = qmk(hf->mu), th = qmk(hf->theta), bet = qmk(hf->beta), kk = {k, 0};
-    qc L[3] = {qmk(hf->L2[0]), qmk(hf->L2[1]), qmk(hf->L2[2])}, Pi[2] = {qmk(hf->Pi[0]), qmk(hf->Pi[1])};
+    qc I1 = {0, 1}, mu = qmk(hf->top.mu), th = qmk(hf->top.theta), bet = qmk(hf->top.beta), kk = {k, 0};
+    qc L[3] = {qmk(hf->top.L2[0]), qmk(hf->top.L2[1]), qmk(hf->top.L2[2])}, Pi[2] = {qmk(hf->top.Pi[0]), qmk(hf->top.Pi[1])};
     qc g[3];
     for (int j = 0; j < 3; j++) g[j] = qsqrt(qsub(qmul(kk, kk), L[j]));
     qc twok2ks = qsub(qsc(2, qmul(kk, kk)), L[2]);
@@ -319,7 +319,7 @@ static void naive_quad(const pv_hs_freq *hf, int hyd, double k, qc A[3][3])
         B[1][j] = qsub(qmul(mu, twok2ks), qmul(th, Pi[j]));
         qc wz = qmul(qsc(-1, g[j]), qsub(qdiv(Pi[j], bet), th)), dp = qsc(-1, qmul(g[j], Pi[j]));
         /* leaky: i w w_z - chi p_f */
-        qc lk = qsub(qmul(qmk(I * hf->omega), wz), qsc(hf->chi, Pi[j]));
+        qc lk = qsub(qmul(qmk(I * hf->top.omega), wz), qsc(hf->top.chi, Pi[j]));
         B[2][j] = hyd == 0 ? Pi[j] : hyd == 1 ? wz : hyd == 3 ? lk : dp;
         R[0][j] = qmul(I1, kk);
         R[1][j] = qsc(-1, g[j]);
@@ -327,7 +327,7 @@ static void naive_quad(const pv_hs_freq *hf, int hyd, double k, qc A[3][3])
     }
     B[0][2] = qmul(qsc(-1, I1), qmul(mu, twok2ks));
     B[1][2] = qsc(2, qmul(mu, qmul(kk, g[2])));
-    B[2][2] = hyd == 1 ? qmul(th, kk) : hyd == 3 ? qmul(qmk(I * hf->omega), qmul(th, kk)) : qmk(0);
+    B[2][2] = hyd == 1 ? qmul(th, kk) : hyd == 3 ? qmul(qmk(I * hf->top.omega), qmul(th, kk)) : qmk(0);
     R[0][2] = qmul(I1, g[2]);
     R[1][2] = qsc(-1, kk);
     R[2][2] = qmk(0);
@@ -352,14 +352,14 @@ static void test_stability(void)
             pv_soil s = paper_soil(ib ? 1e9 : 1e6);
             double fs[] = {0.01, 0.3, 5, 60};
             for (int i = 0; i < 4; i++) {
-                pv_hs_freq hf;
+                pv_ground_freq hf;
                 pv_err e;
-                pv_hs_freq_init(&hf, &s, 2 * M_PI * fs[i], &e);
-                double ks = cabs(csqrt(hf.L2[2]));
+                pv_halfspace_init(&hf, &s, 2 * M_PI * fs[i], &e);
+                double ks = cabs(csqrt(hf.top.L2[2]));
                 for (double k = ks; k < 1e4 * ks; k *= 1.9) {
                     double complex A[3][3], sh;
                     qc R[3][3];
-                    pv_hs_green_rotated(&hf, hyd, k, 0.0, A, &sh);
+                    pv_green_rotated(&hf, hyd, k, 0.0, A, &sh);
                     naive_quad(&hf, hyd, k, R);
                     /* displacements relative to the column's largest displacement;
                      * pore pressure (Pa per unit input) to an absolute 1e-13 */
@@ -393,18 +393,18 @@ static void test_leaky_limits(void)
             for (double k = 0.02; k < 60; k *= 3.3) {
                 pv_soil s = paper_soil(ib ? 1e9 : 1e6);
                 pv_err e;
-                pv_hs_freq hp, hi, hl;
-                pv_hs_freq_init(&hp, &s, 2 * M_PI * f, &e);
-                pv_hs_freq_init(&hi, &s, 2 * M_PI * f, &e);
+                pv_ground_freq hp, hi, hl;
+                pv_halfspace_init(&hp, &s, 2 * M_PI * f, &e);
+                pv_halfspace_init(&hi, &s, 2 * M_PI * f, &e);
                 double complex Ap[3][3], Ai[3][3], Al[3][3], sh;
                 for (double z = 0; z < 5; z += 2.1) {
-                    pv_hs_green_rotated(&hp, PV_HYD_PERMEABLE, k, z, Ap, &sh);
-                    pv_hs_green_rotated(&hi, PV_HYD_IMPERMEABLE, k, z, Ai, &sh);
+                    pv_green_rotated(&hp, PV_HYD_PERMEABLE, k, z, Ap, &sh);
+                    pv_green_rotated(&hi, PV_HYD_IMPERMEABLE, k, z, Ai, &sh);
                     for (int lim = 0; lim < 2; lim++) {
                         pv_soil sl = s;
                         sl.chi = lim ? 1e14 : 0; /* far above w |w_z| / |p_f| */
-                        pv_hs_freq_init(&hl, &sl, 2 * M_PI * f, &e);
-                        pv_hs_green_rotated(&hl, PV_HYD_LEAKY, k, z, Al, &sh);
+                        pv_halfspace_init(&hl, &sl, 2 * M_PI * f, &e);
+                        pv_green_rotated(&hl, PV_HYD_LEAKY, k, z, Al, &sh);
                         const double complex (*R)[3] = lim ? (const double complex(*)[3])Ap : (const double complex(*)[3])Ai;
                         for (int j = 0; j < 2; j++) {
                             double su = pvt_max(cabs(R[0][j]), cabs(R[1][j]));
@@ -430,15 +430,15 @@ static void test_static_closed_form(void)
     for (int hyd = 0; hyd < PV_HYD_SURFACE_COUNT; hyd++) {
         pv_soil s = paper_soil(1e6);
         s.delta = 0; /* hysteretic damping jumps at w = 0 (sgn w): compare undamped */
-        pv_hs_freq h0, hw;
-        CHECK("static-init", pv_hs_freq_init(&h0, &s, 0.0, &e) == 0, "%s", e.msg);
-        pv_hs_freq_init(&hw, &s, 1e-9, &e);
+        pv_ground_freq h0, hw;
+        CHECK("static-init", pv_halfspace_init(&h0, &s, 0.0, &e) == 0, "%s", e.msg);
+        pv_halfspace_init(&hw, &s, 1e-9, &e);
         double worst = 0, wres = 0;
         for (double k = 0.05; k < 200; k *= 2.3)
             for (double z = 0; z < 6; z += 1.7) {
                 double complex A0[3][3], Aw[3][3], s0, sw;
-                pv_hs_green_rotated(&h0, hyd, k, z, A0, &s0);
-                pv_hs_green_rotated(&hw, hyd, k, z, Aw, &sw);
+                pv_green_rotated(&h0, hyd, k, z, A0, &s0);
+                pv_green_rotated(&hw, hyd, k, z, Aw, &sw);
                 /* columns t_r, t_z always; the h column where the limit is regular
                  * (impermeable: a static relative displacement needs no pressure) */
                 int ncol = hyd == PV_HYD_IMPERMEABLE ? 2 : 3;
@@ -453,9 +453,9 @@ static void test_static_closed_form(void)
                 worst = pvt_max(worst, cabs(s0 - sw) / cabs(sw));
                 /* static Navier: mu lap u + (lambda + mu) grad theta - alpha grad p = 0, lap p = 0 */
                 double complex A1[3][3], A2[3][3], t;
-                pv_hs_green_rotated_deriv(&h0, hyd, k, z, 1, A1, &t);
-                pv_hs_green_rotated_deriv(&h0, hyd, k, z, 2, A2, &t);
-                double complex mu = h0.mu, lam = h0.lambda, ik = I * k;
+                pv_green_rotated_deriv(&h0, hyd, k, z, 1, A1, &t);
+                pv_green_rotated_deriv(&h0, hyd, k, z, 2, A2, &t);
+                double complex mu = h0.top.mu, lam = h0.top.lambda, ik = I * k;
                 for (int j = 0; j < 3; j++) {
                     double complex th = ik * A0[0][j] + A1[1][j], th1 = ik * A1[0][j] + A2[1][j];
                     double complex r1 = mu * (A2[0][j] - k * k * A0[0][j]) + (lam + mu) * ik * th - s.alpha * ik * A0[2][j];
@@ -502,11 +502,11 @@ static void test_energy_sign(void)
                 s.delta = delta;
                 for (double f = 0.5; f < 300; f *= 2.7) {
                     for (int sg = -1; sg <= 1; sg += 2) {
-                        pv_hs_freq hf;
-                        pv_hs_freq_init(&hf, &s, sg * 2 * M_PI * f, &e);
+                        pv_ground_freq hf;
+                        pv_halfspace_init(&hf, &s, sg * 2 * M_PI * f, &e);
                         for (double k = 0; k < 60; k = k ? k * 1.6 : 0.01) {
                             double complex A[3][3], sh;
-                            pv_hs_green_rotated(&hf, hyd, k, 0.0, A, &sh);
+                            pv_green_rotated(&hf, hyd, k, 0.0, A, &sh);
                             /* D = (A - A^H) / 2i on (t_r, t_z): eigenvalues of a 2x2 Hermitian */
                             double d11 = cimag(A[0][0]), d22 = cimag(A[1][1]);
                             double complex d12 = (A[0][1] - conj(A[1][0])) / (2 * I);
@@ -536,13 +536,13 @@ static void test_fluidless_limit(void)
     double worst = 0;
     for (int hyd = 0; hyd < PV_HYD_SURFACE_COUNT; hyd++)
         for (double f = 0.5; f < 200; f *= 2.3) {
-            pv_hs_freq hf, he;
-            pv_hs_freq_init(&hf, &fl, 2 * M_PI * f, &e);
-            pv_hs_freq_init(&he, &el, 2 * M_PI * f, &e);
+            pv_ground_freq hf, he;
+            pv_halfspace_init(&hf, &fl, 2 * M_PI * f, &e);
+            pv_halfspace_init(&he, &el, 2 * M_PI * f, &e);
             for (double k = 0; k < 50; k = k ? k * 1.7 : 0.02) {
                 double complex Af[3][3], Ae[3][3], sf, se;
-                pv_hs_green_rotated(&hf, hyd, k, 0.0, Af, &sf);
-                pv_hs_green_rotated(&he, hyd, k, 0.0, Ae, &se);
+                pv_green_rotated(&hf, hyd, k, 0.0, Af, &sf);
+                pv_green_rotated(&he, hyd, k, 0.0, Ae, &se);
                 double sc = pvt_max(cabs(Ae[0][0]), cabs(Ae[1][1]));
                 for (int i = 0; i < 2; i++)
                     for (int j = 0; j < 2; j++) worst = pvt_max(worst, cabs(Af[i][j] - Ae[i][j]) / sc);
@@ -562,11 +562,11 @@ static void test_impermeable_variants(void)
     pv_err e;
     double fs[2] = {10, 45}, want[2] = {0.064, 0.263};
     for (int i = 0; i < 2; i++) {
-        pv_hs_freq hf;
-        pv_hs_freq_init(&hf, &s, 2 * M_PI * fs[i], &e);
+        pv_ground_freq hf;
+        pv_halfspace_init(&hf, &s, 2 * M_PI * fs[i], &e);
         double complex A[3][3], B[3][3], sh;
-        pv_hs_green_rotated(&hf, PV_HYD_IMPERMEABLE, 0.0, 0.0, A, &sh);
-        pv_hs_green_rotated(&hf, PV_HYD_DPDZ, 0.0, 0.0, B, &sh);
+        pv_green_rotated(&hf, PV_HYD_IMPERMEABLE, 0.0, 0.0, A, &sh);
+        pv_green_rotated(&hf, PV_HYD_DPDZ, 0.0, 0.0, B, &sh);
         double d = cabs(A[1][1] - B[1][1]) / cabs(A[1][1]);
         char name[64];
         snprintf(name, sizeof name, "wz0-vs-dpdz0-%gHz", fs[i]);

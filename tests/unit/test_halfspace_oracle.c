@@ -1,5 +1,5 @@
 /* The closed-form half-space transfer functions (lib/halfspace.c,
- * pv_hs_green) against the independent numerical oracle
+ * pv_green) against the independent numerical oracle
  * (tests/oracle/biot_ode.h: first-order ODE in depth, eigen-solution).
  *
  * Grid: the paper's soil (Table 4, whole-soil density reading) with
@@ -131,10 +131,10 @@ static void test_green(void)
                 char name[128], where[320] = "";
                 snprintf(name, sizeof name, "green/%s/%s/f=%gHz", soils[si].name, el ? "any-hydraulic" : hname(hc),
                          freqs[fi]);
-                pv_hs_freq hf;
+                pv_ground_freq hf;
                 pv_err err = {0};
-                if (pv_hs_freq_init(&hf, ps, w, &err)) {
-                    CHECK(name, 0, "pv_hs_freq_init failed: %s", err.msg);
+                if (pv_halfspace_init(&hf, ps, w, &err)) {
+                    CHECK(name, 0, "pv_halfspace_init failed: %s", err.msg);
                     continue;
                 }
                 double worst = 0, fluid = 0;
@@ -152,7 +152,7 @@ static void test_green(void)
                             double complex S[8][4], G[4][4];
                             oracle_state(&o, depths[zi], S, 0);
                             memset(G, 0, sizeof G);
-                            pv_hs_green(&hf, (pv_hydraulic)hyd, q, p, depths[zi], G);
+                            pv_green(&hf, (pv_hydraulic)hyd, q, p, depths[zi], G);
                             int wi = 0, wj = 0;
                             double e = compare(&o, depths[zi], S, G, n, &wi, &wj);
                             if (pvt_worse(e, worst)) {
@@ -180,7 +180,7 @@ static void test_green(void)
     }
 }
 
-/* pv_hs_green_rotated: the wave vector along x, A[{ur,uz,pf}][{tr,tz,h}] and
+/* pv_green_rotated: the wave vector along x, A[{ur,uz,pf}][{tr,tz,h}] and
  * the SH compliance against the oracle at (k, 0); one check per soil and case */
 static void test_rotated(void)
 {
@@ -196,9 +196,9 @@ static void test_rotated(void)
             int fails = 0;
             for (int fi = 0; fi < NFREQ; fi++) {
                 double w = TWO_PI * freqs[fi], ks = fabs(w) / sqrt(ps->mu / ps->rho);
-                pv_hs_freq hf;
+                pv_ground_freq hf;
                 pv_err err = {0};
-                if (pv_hs_freq_init(&hf, ps, w, &err)) {
+                if (pv_halfspace_init(&hf, ps, w, &err)) {
                     fails++;
                     continue;
                 }
@@ -216,7 +216,7 @@ static void test_rotated(void)
                         double complex S[8][4], A[3][3], sh = 0;
                         memset(A, 0, sizeof A);
                         oracle_state(&o, depths[zi], S, 0);
-                        pv_hs_green_rotated(&hf, (pv_hydraulic)hyd, k, depths[zi], A, &sh);
+                        pv_green_rotated(&hf, (pv_hydraulic)hyd, k, depths[zi], A, &sh);
                         for (int j = 0; j < n; j++) {
                             double cm = colscale(&o, depths[zi], S, idx[j], idx, n);
                             for (int i = 0; i < n; i++) {
@@ -250,9 +250,9 @@ static void test_conjugate(void)
         for (int hyd = 0; hyd < PV_HYD_SURFACE_COUNT; hyd++)
             for (int fi = 0; fi < 5; fi++) {
                 double w = TWO_PI * freqs[fi], ks = fabs(w) / sqrt(ps->mu / ps->rho);
-                pv_hs_freq hp, hm;
+                pv_ground_freq hp, hm;
                 pv_err err = {0};
-                if (pv_hs_freq_init(&hp, ps, w, &err) || pv_hs_freq_init(&hm, ps, -w, &err)) {
+                if (pv_halfspace_init(&hp, ps, w, &err) || pv_halfspace_init(&hm, ps, -w, &err)) {
                     fails++;
                     continue;
                 }
@@ -266,8 +266,8 @@ static void test_conjugate(void)
                     double complex G[4][4], Gm[4][4], S[8][4];
                     memset(G, 0, sizeof G);
                     memset(Gm, 0, sizeof Gm);
-                    pv_hs_green(&hp, (pv_hydraulic)hyd, q, p, 0.5, G);
-                    pv_hs_green(&hm, (pv_hydraulic)hyd, -q, -p, 0.5, Gm);
+                    pv_green(&hp, (pv_hydraulic)hyd, q, p, 0.5, G);
+                    pv_green(&hm, (pv_hydraulic)hyd, -q, -p, 0.5, Gm);
                     for (int i = 0; i < 4; i++)
                         for (int j = 0; j < 4; j++) S[i][j] = conj(Gm[i][j]);
                     int wi = 0, wj = 0;

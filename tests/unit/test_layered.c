@@ -47,13 +47,13 @@ static int green(const pv_site *site, const pv_soil *half, pv_hydraulic hyd, dou
                  double z, double complex G[4][4])
 {
     pv_err err;
-    pv_hs_freq hf;
+    pv_ground_freq hf;
     pv_layers_freq L;
     if (site) {
         if (pv_layers_freq_init(&L, site, w, &hf, &err)) return -1;
-    } else if (pv_hs_freq_init(&hf, half, w, &err))
+    } else if (pv_halfspace_init(&hf, half, w, &err))
         return -1;
-    pv_hs_green(&hf, hyd, q, p, z, G);
+    pv_green(&hf, hyd, q, p, z, G);
     return 0;
 }
 
@@ -284,12 +284,12 @@ static void test_flux_and_mixed(void)
     for (int iw = 0; iw < 3; iw++)
         for (int ip = 0; ip < 4; ip++) {
             double w = 2 * M_PI * freqs[iw];
-            pv_hs_freq hf;
+            pv_ground_freq hf;
             pv_layers_freq L;
             pv_err err;
             pv_layers_freq_init(&L, &s, w, &hf, &err);
             double complex G[4][4], F[4];
-            pv_hs_green_surface_flux(&hf, PV_HYD_PERMEABLE, pts[ip][0], pts[ip][1], G, F);
+            pv_green_surface_flux(&hf, PV_HYD_PERMEABLE, pts[ip][0], pts[ip][1], G, F);
             const double sgn[3] = {-1, -1, 1};
             double sc = 0;
             for (int j = 0; j < 3; j++) sc = pvt_max(sc, cabs(w * G[j][PV_TH]));

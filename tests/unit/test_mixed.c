@@ -71,7 +71,7 @@ static void test_pressure_functions(void)
     CHECK("pressure-functions-vanish-at-the-edge", edge < 1e-4, "max |phi_k| at |y| = a: %.3g", edge);
 }
 
-/* The flux F = i w w_z(0) of pv_hs_green_surface_flux. */
+/* The flux F = i w w_z(0) of pv_green_surface_flux. */
 static void test_surface_flux(void)
 {
     pv_soil s = paper_soil();
@@ -86,23 +86,23 @@ static void test_surface_flux(void)
             /* the leaky law itself: F - chi p_f = the hydraulic input */
             pv_soil sl = s;
             sl.chi = 3e-7;
-            pv_hs_freq hl;
-            pv_hs_freq_init(&hl, &sl, ws[iw], &err);
-            pv_hs_green_surface_flux(&hl, PV_HYD_LEAKY, q, p, G, F);
+            pv_ground_freq hl;
+            pv_halfspace_init(&hl, &sl, ws[iw], &err);
+            pv_green_surface_flux(&hl, PV_HYD_LEAKY, q, p, G, F);
             for (int j = 0; j < 4; j++) wl = pvt_max(wl, cabs(F[j] - sl.chi * G[PV_PF][j] - (j == PV_TH)));
             /* impermeable: w_z = h, so F = i w h */
-            pv_hs_freq hf;
-            pv_hs_freq_init(&hf, &s, ws[iw], &err);
-            pv_hs_green_surface_flux(&hf, PV_HYD_IMPERMEABLE, q, p, G, F);
+            pv_ground_freq hf;
+            pv_halfspace_init(&hf, &s, ws[iw], &err);
+            pv_green_surface_flux(&hf, PV_HYD_IMPERMEABLE, q, p, G, F);
             for (int j = 0; j < 4; j++) wi = pvt_max(wi, cabs(F[j] - (j == PV_TH ? I * ws[iw] : 0)) / fabs(ws[iw]));
             /* drained: against Darcy's law from the field's own z-derivative,
              * i w w_z = i w (dp/dz - rho_f w^2 u_z) / beta */
-            pv_hs_green_surface_flux(&hf, PV_HYD_PERMEABLE, q, p, G, F);
+            pv_green_surface_flux(&hf, PV_HYD_PERMEABLE, q, p, G, F);
             double complex A[3][3], D[3][3], sh;
-            pv_hs_green_rotated_deriv(&hf, PV_HYD_PERMEABLE, k, 0.0, 0, A, &sh);
-            pv_hs_green_rotated_deriv(&hf, PV_HYD_PERMEABLE, k, 0.0, 1, D, &sh);
-            double complex fac = I * ws[iw] / hf.beta, Fr[3];
-            for (int j = 0; j < 3; j++) Fr[j] = fac * (D[2][j] - hf.rho_f * ws[iw] * ws[iw] * A[1][j]);
+            pv_green_rotated_deriv(&hf, PV_HYD_PERMEABLE, k, 0.0, 0, A, &sh);
+            pv_green_rotated_deriv(&hf, PV_HYD_PERMEABLE, k, 0.0, 1, D, &sh);
+            double complex fac = I * ws[iw] / hf.top.beta, Fr[3];
+            for (int j = 0; j < 3; j++) Fr[j] = fac * (D[2][j] - hf.top.rho_f * ws[iw] * ws[iw] * A[1][j]);
             double complex want[4] = {q / k * Fr[0], p / k * Fr[0], Fr[1], Fr[2]};
             double sc = 0;
             for (int j = 0; j < 4; j++) sc = pvt_max(sc, cabs(want[j]));
@@ -116,7 +116,7 @@ static void test_surface_flux(void)
             for (int j = 0; j < 3; j++) wr = pvt_max(wr, cabs(F[j] - I * ws[iw] * sgn[j] * G[j][PV_TH]) / gs);
             pv_hydraulic cs[2] = {PV_HYD_IMPERMEABLE, PV_HYD_PERMEABLE};
             double complex Gc[2][4][4], Fc[2];
-            pv_hs_green_cases_flux(&hf, 2, cs, q, p, Gc, Fc);
+            pv_green_cases_flux(&hf, 2, cs, q, p, Gc, Fc);
             wc = pvt_max(wc, cabs(Fc[1] - F[PV_TH]));
             for (int i = 0; i < 4; i++)
                 for (int j = 0; j < 4; j++) wc = pvt_max(wc, cabs(Gc[1][i][j] - G[i][j]));
@@ -124,18 +124,18 @@ static void test_surface_flux(void)
     CHECK("flux-satisfies-the-leaky-law", wl < 1e-9, "worst |F - chi p_f - h| = %.3g", wl);
     CHECK("flux-reciprocity", wr < 1e-8,
           "worst |F_j - i w s_j G_jh| / max |i w G_h| = %.3g (s = -1, -1, +1 for x, y, z)", wr);
-    CHECK("cases-flux-is-the-flux", wc == 0, "pv_hs_green_cases_flux differs by %.3g", wc);
+    CHECK("cases-flux-is-the-flux", wc == 0, "pv_green_cases_flux differs by %.3g", wc);
     CHECK("flux-vanishes-on-the-impermeable-surface", wi < 1e-9, "worst %.3g", wi);
     CHECK("flux-matches-darcy-from-dpdz", wd < 1e-9, "worst %.3g of the largest entry", wd);
     /* w = 0: steady seepage F = (1/b) dp/dz = -k / b for a unit surface
      * pressure, the limit of the dynamic flux */
-    pv_hs_freq h0, hs;
+    pv_ground_freq h0, hs;
     pv_err err;
-    pv_hs_freq_init(&h0, &s, 0.0, &err);
-    pv_hs_freq_init(&hs, &s, 1e-7, &err);
+    pv_halfspace_init(&h0, &s, 0.0, &err);
+    pv_halfspace_init(&hs, &s, 1e-7, &err);
     double complex G[4][4], F0[4], Fs[4];
-    pv_hs_green_surface_flux(&h0, PV_HYD_PERMEABLE, 0.4, 0.3, G, F0);
-    pv_hs_green_surface_flux(&hs, PV_HYD_PERMEABLE, 0.4, 0.3, G, Fs);
+    pv_green_surface_flux(&h0, PV_HYD_PERMEABLE, 0.4, 0.3, G, F0);
+    pv_green_surface_flux(&hs, PV_HYD_PERMEABLE, 0.4, 0.3, G, Fs);
     CHECK_CLOSE("static-flux-is-darcy", F0[PV_TH], -0.5 / s.b, 1e-14, 0);
     CHECK_CLOSE("static-flux-is-the-dynamic-limit", Fs[PV_TH], F0[PV_TH], 1e-5, 0);
     CHECK("static-traction-flux-vanishes", cabs(F0[PV_TZ]) == 0 && cabs(F0[PV_TX]) == 0, "%.3g", cabs(F0[PV_TZ]));
@@ -276,7 +276,7 @@ static void test_reality(void)
 }
 
 /* The mixed compliance at one frequency, built from the library's pieces. */
-static void mixed_compliance_at(const pv_hs_freq *hf, double q, const pv_proj_opts *o, double chi,
+static void mixed_compliance_at(const pv_ground_freq *hf, double q, const pv_proj_opts *o, double chi,
                                 double complex *C, pv_err *err)
 {
     pv_quad Q;
@@ -308,8 +308,8 @@ static void test_reciprocity_and_passivity(void)
     pv_err err;
     for (int ic = 0; ic < 2; ic++)
         for (int iw = 0; iw < 2; iw++) {
-            pv_hs_freq hf;
-            pv_hs_freq_init(&hf, &s, 2 * M_PI * (iw ? 25.0 : 4.0), &err);
+            pv_ground_freq hf;
+            pv_halfspace_init(&hf, &s, 2 * M_PI * (iw ? 25.0 : 4.0), &err);
             double q = iw ? 1.3 : 0.4;
             mixed_compliance_at(&hf, q, &o, chis[ic], Cp, &err);
             mixed_compliance_at(&hf, -q, &o, chis[ic], Cm, &err);

@@ -23,13 +23,13 @@ static pv_soil paper_soil(void)
 static void test_static_point(void)
 {
     pv_soil s = paper_soil();
-    pv_hs_freq hf;
+    pv_ground_freq hf;
     pv_err err;
-    CHECK("static/init", pv_hs_freq_init(&hf, &s, 0.0, &err) == 0, "%s", err.msg);
+    CHECK("static/init", pv_halfspace_init(&hf, &s, 0.0, &err) == 0, "%s", err.msg);
     double nu = s.lambda / (2 * (s.lambda + s.mu));
     for (int h = 0; h < 2; h++) {
         double complex G[4][4], Gm[4][4];
-        pv_hs_green(&hf, (pv_hydraulic)h, 1.0, 0.0, 0.0, G);
+        pv_green(&hf, (pv_hydraulic)h, 1.0, 0.0, 0.0, G);
         char name[64];
         snprintf(name, sizeof name, "static/uz-tz-boussinesq/%s", pv_hydraulic_name(h));
         CHECK(name, fabs(creal(G[PV_UZ][PV_TZ]) - (1 - nu) / s.mu) <= 1e-14 * (1 - nu) / s.mu &&
@@ -37,8 +37,8 @@ static void test_static_point(void)
               "uz.tz = %.15g%+.3gi, want the real (1 - nu)/(mu k) = %.15g", creal(G[PV_UZ][PV_TZ]),
               cimag(G[PV_UZ][PV_TZ]), (1 - nu) / s.mu);
         /* reality at w = 0: G(-q, -p, 0) = conj G(q, p, 0) */
-        pv_hs_green(&hf, (pv_hydraulic)h, 0.7, -0.4, 0.3, G);
-        pv_hs_green(&hf, (pv_hydraulic)h, -0.7, 0.4, 0.3, Gm);
+        pv_green(&hf, (pv_hydraulic)h, 0.7, -0.4, 0.3, G);
+        pv_green(&hf, (pv_hydraulic)h, -0.7, 0.4, 0.3, Gm);
         double worst = 0, scale = 0;
         for (int i = 0; i < 4; i++)
             for (int j = 0; j < 4; j++) {
@@ -170,16 +170,16 @@ static void test_reciprocity(void)
     for (int h = 0; h < 3; h++) {
         double worst = 0;
         for (int f = 0; f < 3; f++) {
-            pv_hs_freq hf;
+            pv_ground_freq hf;
             pv_err err;
-            pv_hs_freq_init(&hf, &s, 2 * M_PI * fs[f], &err);
+            pv_halfspace_init(&hf, &s, 2 * M_PI * fs[f], &err);
             double ks = 2 * M_PI * fs[f] / sqrt(s.mu / s.rho);
             double kk[][2] = {{0.3, 0.2}, {0.9, -0.5}, {0.2, 1.3}, {1.6, 0.1}};
             for (int k = 0; k < 4; k++) {
                 double q = kk[k][0] * ks, p = kk[k][1] * ks;
                 double complex G[4][4], Gm[4][4];
-                pv_hs_green(&hf, (pv_hydraulic)h, q, p, 0.0, G);
-                pv_hs_green(&hf, (pv_hydraulic)h, -q, -p, 0.0, Gm);
+                pv_green(&hf, (pv_hydraulic)h, q, p, 0.0, G);
+                pv_green(&hf, (pv_hydraulic)h, -q, -p, 0.0, Gm);
                 double scale = 0, d = 0;
                 for (int i = 0; i < 3; i++)
                     for (int j = 0; j < 3; j++) {

@@ -7,6 +7,7 @@
 
 #include <lapacke.h>
 
+#include "halfspace.h"
 #include "harness.h"
 #include "projection.h"
 
@@ -51,9 +52,9 @@ static void test_consistency(void)
     pv_soil s = paper_soil(1e6);
     pv_proj_opts o = {.a = 4, .M = 6, .accuracy = 2};
     double q = 0.4, w = 2 * M_PI * 12;
-    pv_hs_freq hf;
+    pv_ground_freq hf;
     pv_err e;
-    pv_hs_freq_init(&hf, &s, w, &e);
+    pv_halfspace_init(&hf, &s, w, &e);
     int ny = 48;
     pv_receiver *rc = malloc(ny * sizeof *rc);
     double *wy = malloc(ny * sizeof *wy);
@@ -104,9 +105,9 @@ static void test_symmetry_and_convergence(void)
     for (int iq = 0; iq < 4; iq++) {
         double q = qs[iq], w = q * V;
         pv_proj_opts o = {.a = 4, .M = M, .accuracy = 2};
-        pv_hs_freq hp, hm;
-        pv_hs_freq_init(&hp, &s, w, &e);
-        pv_hs_freq_init(&hm, &s, -w, &e);
+        pv_ground_freq hp, hm;
+        pv_halfspace_init(&hp, &s, w, &e);
+        pv_halfspace_init(&hm, &s, -w, &e);
         pv_quad Q, Qm;
         pv_quad_build(&Q, &hp, q, o.a, &o, &e);
         pv_quad_build(&Qm, &hm, -q, o.a, &o, &e);
@@ -155,8 +156,8 @@ static void test_passivity(void)
                 pv_soil s = paper_soil(ib ? 1e9 : 1e6);
                 pv_proj_opts o = {.a = 4, .M = M, .accuracy = 1};
                 double q = qs[iq], w = q * 250 / 3.6;
-                pv_hs_freq hf;
-                pv_hs_freq_init(&hf, &s, w, &e);
+                pv_ground_freq hf;
+                pv_halfspace_init(&hf, &s, w, &e);
                 pv_quad Q;
                 pv_quad_build(&Q, &hf, q, o.a, &o, &e);
                 pv_project_compliance(&hf, 1, (pv_hydraulic[]){hyd}, q, &Q, &o, C, &e);
@@ -179,8 +180,8 @@ static void test_depth_receivers(void)
     pv_err e;
     pv_proj_opts o = {.a = 4, .M = 4, .accuracy = 2};
     double q = 0.3, w = 2 * M_PI * 9;
-    pv_hs_freq hf;
-    pv_hs_freq_init(&hf, &s, w, &e);
+    pv_ground_freq hf;
+    pv_halfspace_init(&hf, &s, w, &e);
     pv_quad Q;
     pv_quad_build(&Q, &hf, q, o.a, &o, &e);
     pv_receiver rc[2] = {{0.0, 2.5}, {3.0, 6.0}};
@@ -194,7 +195,7 @@ static void test_depth_receivers(void)
         double h = 2e-4, P = 40 / rc[r].z;
         for (double p = -P + h / 2; p < P; p += h) {
             double complex G[4][4];
-            pv_hs_green(&hf, PV_HYD_PERMEABLE, q, p, rc[r].z, G);
+            pv_green(&hf, PV_HYD_PERMEABLE, q, p, rc[r].z, G);
             double f = pv_mode_f(1, o.a, p);
             bz += G[PV_UZ][PV_TZ] * f * cexp(I * p * rc[r].y) * h / (2 * M_PI);
             bp += G[PV_PF][PV_TZ] * f * cexp(I * p * rc[r].y) * h / (2 * M_PI);
