@@ -255,8 +255,8 @@ static void solve_sh(const pv_layers_freq *L, const medium *md, double complex Z
     }
 }
 
-void pv_layers_green_rotated(const pv_layers_freq *L, pv_hydraulic hyd, double k, size_t nz,
-                             const double *z, double complex (*A)[3][3], double complex *sh)
+static void rotated_exact(const pv_layers_freq *L, pv_hydraulic hyd, double k, size_t nz, const double *z,
+                          double complex (*A)[3][3], double complex *sh)
 {
     medium md[PV_SITE_LAYERS_MAX + 1];
     double complex Z0 = prepare_media(L, k, md);
@@ -264,13 +264,80 @@ void pv_layers_green_rotated(const pv_layers_freq *L, pv_hydraulic hyd, double k
     if (sh) solve_sh(L, md, Z0, nz, z, sh);
 }
 
-void pv_layers_green_cases(const pv_layers_freq *L, int nhyd, const pv_hydraulic *hyd, double k, double z,
-                           double complex (*A)[3][3], double complex *sh, double complex (*Fr)[3])
+static void cases_exact(const pv_layers_freq *L, int nhyd, const pv_hydraulic *hyd, double k, double z,
+                        double complex (*A)[3][3], double complex *sh, double complex (*Fr)[3])
 {
     medium md[PV_SITE_LAYERS_MAX + 1];
     double complex Z0 = prepare_media(L, k, md);
     for (int h = 0; h < nhyd; h++) solve_psv(L, md, hyd[h], 1, &z, A + h, Fr ? Fr[h] : NULL);
     solve_sh(L, md, Z0, 1, &z, sh);
+}
+
+/* Whether k is a layer's own wave number (medium.h), where the response is
+ * evaluated by its limit. The half-space's own are branch points that the
+ * wave basis evaluates itself. */
+static int at_own_wave(const pv_layers_freq *L, double k)
+{
+    for (int i = 0; i < L->nl; i++)
+        if (pv_medium_own_wave(&L->f[i], k)) return 1;
+    return 0;
+}
+
+/* The limit's evaluations (medium.h): the layers at their own wave number
+ * damped by s_n eps, weighted w_n: (4 M(eps) - M(2 eps)) / 3, M the mean of +-. */
+#define LIMIT_N 4
+static const double limit_s[LIMIT_N] = {1.0, -1.0, 2.0, -2.0};
+static const double limit_w[LIMIT_N] = {2.0 / 3.0, 2.0 / 3.0, -1.0 / 6.0, -1.0 / 6.0};
+
+static void limit_site(const pv_layers_freq *L, double k, double s, pv_layers_freq *P)
+{
+    *P = *L;
+    for (int i = 0; i < L->nl; i++) {
+        int wave = pv_medium_own_wave(&L->f[i], k);
+        if (wave) pv_medium_damped(&L->f[i], s * pv_medium_limit_step(&L->f[i], wave, L->ztop[i + 1] - L->ztop[i]),
+                                   &P->f[i]);
+    }
+}
+
+static void accumulate(double complex *acc, const double complex *v, size_t n, double w, int first)
+{
+    for (size_t i = 0; i < n; i++) acc[i] = (first ? 0 : acc[i]) + w * v[i];
+}
+
+void pv_layers_green_rotated(const pv_layers_freq *L, pv_hydraulic hyd, double k, size_t nz,
+                             const double *z, double complex (*A)[3][3], double complex *sh)
+{
+    if (!at_own_wave(L, k)) {
+        rotated_exact(L, hyd, k, nz, z, A, sh);
+        return;
+    }
+    pv_layers_freq P;
+    for (size_t iz = 0; iz < nz; iz++)
+        for (int n = 0; n < LIMIT_N; n++) {
+            double complex An[1][3][3], shn;
+            limit_site(L, k, limit_s[n], &P);
+            rotated_exact(&P, hyd, k, 1, z + iz, An, &shn);
+            accumulate(&A[iz][0][0], &An[0][0][0], 9, limit_w[n], n == 0);
+            if (sh) accumulate(sh + iz, &shn, 1, limit_w[n], n == 0);
+        }
+}
+
+void pv_layers_green_cases(const pv_layers_freq *L, int nhyd, const pv_hydraulic *hyd, double k, double z,
+                           double complex (*A)[3][3], double complex *sh, double complex (*Fr)[3])
+{
+    if (!at_own_wave(L, k)) {
+        cases_exact(L, nhyd, hyd, k, z, A, sh, Fr);
+        return;
+    }
+    pv_layers_freq P;
+    for (int n = 0; n < LIMIT_N; n++) {
+        double complex An[PV_HYD_COUNT][3][3], shn, Fn[PV_HYD_COUNT][3];
+        limit_site(L, k, limit_s[n], &P);
+        cases_exact(&P, nhyd, hyd, k, z, An, &shn, Fr ? Fn : NULL);
+        accumulate(&A[0][0][0], &An[0][0][0], 9 * (size_t)nhyd, limit_w[n], n == 0);
+        accumulate(sh, &shn, 1, limit_w[n], n == 0);
+        if (Fr) accumulate(&Fr[0][0], &Fn[0][0], 3 * (size_t)nhyd, limit_w[n], n == 0);
+    }
 }
 
 /* The layered site as a kind of ground (groundfreq.h). */

@@ -19,11 +19,12 @@ int pv_hydraulic_from_name(const char *name)
     return -1;
 }
 
-int pv_medium_init(pv_medium *md, const pv_soil *s, double omega, pv_err *err)
+/* The medium of soil s at w with the damping ratio delta (the soil's own,
+ * or perturbed by pv_medium_damped; any sign). */
+static void medium_build(pv_medium *md, const pv_soil *s, double omega, double delta)
 {
-    if (pv_soil_check(s, err)) return -1;
-    if (!isfinite(omega)) return pv_fail(err, PV_ERR_USAGE, "frequency w=%g is not finite", omega);
     memset(md, 0, sizeof *md);
+    md->soil = *s;
     md->omega = omega;
     md->elastic = s->elastic;
     md->chi = s->chi;
@@ -31,7 +32,7 @@ int pv_medium_init(pv_medium *md, const pv_soil *s, double omega, pv_err *err)
     /* hysteretic damping mu (1 - 2 i delta sgn w): none at w = 0, where the static
      * response must be real (G(-q,-p,-w) = conj G at w = 0) */
     double sg = omega > 0 ? 1.0 : omega < 0 ? -1.0 : 0.0;
-    double complex damp = 1.0 - 2.0 * I * s->delta * sg;
+    double complex damp = 1.0 - 2.0 * I * delta * sg;
     md->mu = s->mu * damp;
     md->lambda = s->lambda * damp;
     double complex H = md->lambda + 2.0 * md->mu;
@@ -41,12 +42,12 @@ int pv_medium_init(pv_medium *md, const pv_soil *s, double omega, pv_err *err)
         /* steady state: the pore pressure has diffused away (drained skeleton) */
         md->is_static = 1;
         md->alpha = s->elastic ? 0.0 : s->alpha;
-        return 0;
+        return;
     }
     if (s->elastic) {
         md->L2[0] = s->rho * w2 / H;
         md->L2[2] = s->rho * w2 / md->mu;
-        return 0;
+        return;
     }
     md->alpha = s->alpha;
     md->M = s->M;
@@ -84,5 +85,33 @@ int pv_medium_init(pv_medium *md, const pv_soil *s, double omega, pv_err *err)
         double rB = cabs(denB) / (cabs(md->beta) + cabs(s->M * L2));
         md->Pi[j] = (rB >= rA) ? s->M * am * md->beta * L2 / denB : numA / am;
     }
+}
+
+int pv_medium_init(pv_medium *md, const pv_soil *s, double omega, pv_err *err)
+{
+    if (pv_soil_check(s, err)) return -1;
+    if (!isfinite(omega)) return pv_fail(err, PV_ERR_USAGE, "frequency w=%g is not finite", omega);
+    medium_build(md, s, omega, s->delta);
     return 0;
+}
+
+int pv_medium_own_wave(const pv_medium *m, double k)
+{
+    if (m->is_static) return 0;
+    double complex k2 = k * k; /* as pv_wave_basis_build forms gamma^2 = k^2 - L^2 */
+    for (int j = 0; j < 3; j++)
+        if ((j != 1 || !m->elastic) && k2 - m->L2[j] == 0) return j + 1;
+    return 0;
+}
+
+void pv_medium_damped(const pv_medium *m, double eps, pv_medium *out)
+{
+    medium_build(out, &m->soil, m->omega, m->soil.delta + eps);
+}
+
+double pv_medium_limit_step(const pv_medium *m, int wave, double h)
+{
+    /* damping eps moves gamma_j^2 by about 2 i eps L_j^2: |gamma_j h| = 1e-3 */
+    double Lh2 = cabs(m->L2[wave - 1]) * h * h;
+    return fmin(1e-4, 5e-7 / Lh2);
 }

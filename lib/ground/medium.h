@@ -61,8 +61,32 @@ typedef struct {
     double alpha, M, rho, rho_f;
     double chi;                 /* surface conductance of the leaky case, m/(Pa s) */
     double b;                   /* eta / k of the soil (the static leaky case's seepage) */
+    pv_soil soil;               /* what it was built from (pv_medium_damped) */
 } pv_medium;
 
 int pv_medium_init(pv_medium *m, const pv_soil *s, double omega, pv_err *err);
+
+/* Own wave numbers. Where k is one of the medium's body-wave numbers
+ * exactly (gamma_j = 0: an undamped medium, w != 0), its down- and up-going
+ * waves j coincide. In a half-space that is a branch point, and the basis
+ * evaluates the response's (finite) value there; the SH compliance alone,
+ * 1 / (mu gamma_3), is infinite at k_s, a true singularity. In a layer of
+ * finite thickness the response is regular there (it depends on gamma_j^2
+ * only), but the two waves no longer span its solutions: the singularity is
+ * removable, and a layered ground evaluates it by its limit (layered.c):
+ * the response is analytic in the layer's damping, so the mean M of the
+ * responses at damping +-eps and +-2 eps, extrapolated (4 M(eps) - M(2 eps)) / 3,
+ * is the undamped one to O(eps^4).
+ *
+ * pv_medium_own_wave: which of m's waves (1 fast P, 2 slow P, 3 S; 0 none)
+ * has k for its wave number exactly, as the wave basis forms gamma^2.
+ * pv_medium_damped: m with its damping ratio moved by eps (either sign).
+ * pv_medium_limit_step: the eps for that wave in a layer of thickness h:
+ * |gamma h| = 1e-3 at it, so the round-off of the nearly repeated wave,
+ * 1e-16 / |gamma h|, stays near 1e-13 and the truncation, eps^4 times the
+ * response's fourth derivative in the damping, below it (tests/unit/test_own_waves.c). */
+int pv_medium_own_wave(const pv_medium *m, double k);
+void pv_medium_damped(const pv_medium *m, double eps, pv_medium *out);
+double pv_medium_limit_step(const pv_medium *m, int wave, double h);
 
 #endif

@@ -77,3 +77,15 @@ pvkernel soil=ledsgard nq=4 modes=1 accuracy=1 hydraulic=permeable > led.pv
 check ledsgard-preset sh -c 'pvinfo led.pv | grep -q "site.layers=4" && pvinfo led.pv | grep -q "site.2=elastic lambda=[0-9.e+]* mu=2118060 rho=1260"'
 est=$(pvdisp soil=ledsgard fmin=1 fmax=20 nf=20 | sed -n 's/^# critical speed estimate: \([0-9.]*\) m\/s.*/\1/p')
 check ledsgard-estimate between "$est" 44 50
+
+# an undamped site at its own wave numbers (issue 21 item 6): a layer as fast
+# as the half-space, where the kernel table's breakpoints fall on the layer's
+# wave numbers exactly; the tools before the limit (medium.h) wrote NaN here
+cat > undamped.site <<'SITE'
+layer thickness=2 soil=paper-elastic mu=125MPa nu=0.3 rho=2000 delta=0
+layer thickness=3 soil=paper-elastic mu=45MPa nu=0.3 rho=2000 delta=0
+halfspace soil=paper-elastic mu=125MPa nu=0.3 rho=2000 delta=0
+SITE
+run pvkernel threads=1 soil=undamped.site speed=200km/h f0=5 tol=2e-2 y=0,10 q=-0.015454759709090469
+expect undamped-own-wave-number 0
+check undamped-own-wave-number-finite sh -c 'pvinfo "$1" | grep -q "1 of q.count 1, complete"' sh "$T/out"
