@@ -72,6 +72,132 @@ static pv_green_table *surface_table(const pv_ground_case *gc, const pv_ground_f
     return T;
 }
 
+/* The cases that run: the mixed case runs as its drained base, then
+ * condenses its pressure unknowns. With permeable in the list too, the base
+ * is computed once (the list without the mixed slot) and copied into the
+ * mixed slot. */
+typedef struct {
+    pv_hydraulic hyd[PV_HYD_COUNT];
+    int nrun;
+    int mixed, perm, base; /* the mixed, permeable slots of the case and the base's run; -1: none */
+} case_runs;
+
+static void plan_runs(const pv_ground_case *gc, case_runs *cr)
+{
+    cr->mixed = cr->perm = cr->base = -1;
+    cr->nrun = 0;
+    for (int h = 0; h < gc->nhyd; h++) {
+        if (gc->hyd[h] == PV_HYD_MIXED) cr->mixed = h;
+        if (gc->hyd[h] == PV_HYD_PERMEABLE) cr->perm = h;
+    }
+    for (int h = 0; h < gc->nhyd; h++)
+        if (!(h == cr->mixed && cr->perm >= 0))
+            cr->hyd[cr->nrun++] = gc->hyd[h] == PV_HYD_MIXED ? PV_HYD_PERMEABLE : gc->hyd[h];
+    for (int h = 0; h < cr->nrun; h++)
+        if (cr->hyd[h] == PV_HYD_PERMEABLE) cr->base = h;
+}
+
+/* What one q holds besides the ground: the footprint's nodes, G kept at
+ * them, the surface receivers' own nodes and the kernel table. */
+typedef struct {
+    pv_quad Q;
+    double complex (*Gkeep)[4][4], *Fhkeep;
+    size_t nrq; /* surface receivers' nodes built here (with a table) */
+    pv_quad *own;
+    const pv_quad **rq;
+    pv_green_table *tab;
+} q_work;
+
+static void q_work_free(q_work *qw)
+{
+    pv_green_table_free(qw->tab);
+    for (size_t r = 0; qw->own && r < qw->nrq; r++) pv_quad_free(&qw->own[r]); /* empty where Q served */
+    free(qw->own);
+    free(qw->rq);
+    free(qw->Fhkeep);
+    free(qw->Gkeep);
+    pv_quad_free(&qw->Q);
+}
+
+/* Surface receivers on the footprint's nodes reuse the compliance's G, and
+ * so does the mixed surface (with the flux of its base). */
+static int keep_green(const pv_ground_case *gc, int want_C, int want_R, const case_runs *cr, q_work *qw,
+                      pv_err *err)
+{
+    int keep = cr->mixed >= 0;
+    for (size_t r = 0; r < gc->nr; r++) keep |= want_R && pv_receiver_on_footprint(&gc->rc[r], gc->proj.a);
+    size_t n = qw->Q.n * (size_t)cr->nrun;
+    if (want_C && keep &&
+        (!(qw->Gkeep = malloc(n * sizeof *qw->Gkeep)) ||
+         (cr->mixed >= 0 && !(qw->Fhkeep = malloc(n * sizeof *qw->Fhkeep)))))
+        return pv_fail(err, PV_ERR_RUNTIME, "out of memory keeping G at %zu nodes", qw->Q.n);
+    return 0;
+}
+
+/* With a table, the surface receivers' own nodes once (it counts them and
+ * the projection uses them), then the table; its counts into st. */
+static int tabulate(const pv_ground_case *gc, pv_ground_freq *hf, double q, int want_R, const case_runs *cr,
+                    q_work *qw, pv_ground_stats *st, pv_err *err)
+{
+    int table = gc->interp > 0 && !hf->top.is_static;
+    qw->nrq = want_R && table ? gc->nr : 0;
+    qw->own = calloc(qw->nrq + 1, sizeof *qw->own);
+    qw->rq = calloc(qw->nrq + 1, sizeof *qw->rq);
+    if (!qw->own || !qw->rq) return pv_fail(err, PV_ERR_RUNTIME, "out of memory for the receivers' nodes");
+    if (qw->nrq && receiver_quads(gc, hf, q, &qw->Q, qw->own, qw->rq, err)) return -1;
+    if (!table) return 0;
+    qw->tab = surface_table(gc, hf, q, &qw->Q, qw->nrq ? qw->rq : NULL, cr->nrun, cr->hyd, cr->mixed >= 0, err);
+    if (!qw->tab) return -1;
+    hf->tab = qw->tab;
+    if (st) {
+        pv_green_table_stats ts;
+        pv_green_table_get_stats(qw->tab, &ts);
+        st->table_evals = ts.evals;
+        st->table_intervals = ts.intervals;
+    }
+    return 0;
+}
+
+/* Opens the mixed slot: later blocks move up one, the permeable one's is copied in. */
+static void open_mixed_slot(const pv_ground_case *gc, const case_runs *cr, double complex *C, double complex *R)
+{
+    size_t lc = pv_ground_compliance_len(gc) / gc->nhyd, lr = pv_ground_receivers_len(gc) / gc->nhyd;
+    for (int h = gc->nhyd - 1; h > cr->mixed; h--) {
+        if (C) memcpy(C + h * lc, C + (h - 1) * lc, lc * sizeof *C);
+        if (R) memcpy(R + h * lr, R + (h - 1) * lr, lr * sizeof *R);
+    }
+    if (C) memcpy(C + cr->mixed * lc, C + cr->perm * lc, lc * sizeof *C);
+    if (R) memcpy(R + cr->mixed * lr, R + cr->perm * lr, lr * sizeof *R);
+}
+
+/* The projections of the runs, and the mixed surface's condensation into its slot. */
+static int project_cases(const pv_ground_case *gc, const pv_ground_freq *hf, double q, const case_runs *cr,
+                         q_work *qw, double complex *C, double complex *R, pv_err *err)
+{
+    pv_mixed_blocks B = {0};
+    size_t N = pv_proj_size(gc->proj.M), nrm = R ? gc->nr : 0;
+    int rc = 0, mixed = cr->mixed;
+    if (mixed >= 0 && pv_mixed_blocks_new(&B, gc->proj.M, gc->proj.pfun, nrm, err)) rc = -1;
+    if (!rc && C)
+        rc = pv_project_compliance_keep(hf, cr->nrun, cr->hyd, q, &qw->Q, &gc->proj, C, qw->Gkeep, qw->Fhkeep, err);
+    pv_receivers_pressure rp = {B.K, cr->base, B.Rp};
+    if (!rc && R && gc->nr)
+        rc = pv_project_receivers_pressure(hf, cr->nrun, cr->hyd, q, &qw->Q, qw->nrq ? qw->rq : NULL, &gc->proj,
+                                           gc->nr, gc->rc, (const double complex(*)[4][4])qw->Gkeep,
+                                           mixed >= 0 ? &rp : NULL, R, err);
+    if (!rc && cr->nrun < gc->nhyd) open_mixed_slot(gc, cr, C, R);
+    if (!rc && mixed >= 0) {
+        pv_mixed_nodes kn = {(const double complex(*)[4][4])qw->Gkeep, qw->Fhkeep, cr->nrun, cr->base};
+        rc = pv_mixed_project(hf, q, &qw->Q, &gc->proj, qw->Fhkeep ? &kn : NULL, &B, err);
+        pv_mixed_surface_pressure(&B, gc->proj.a, gc->rc);
+        if (!rc)
+            rc = pv_mixed_condense(&B, gc->proj.a, gc->soil.chi, q, C ? C + (size_t)mixed * N * N : NULL,
+                                   R ? R + (size_t)mixed * gc->nr * 4 * N : NULL, err);
+    }
+    pv_mixed_blocks_free(&B);
+    return rc;
+}
+
 int pv_ground_at(const pv_ground_case *gc, double q, double complex *C, double complex *R,
                  pv_ground_stats *st, pv_err *err)
 {
@@ -84,85 +210,14 @@ int pv_ground_at(const pv_ground_case *gc, double q, double complex *C, double c
     pv_layers_freq lay;
     if (gc->site ? pv_layers_freq_init(&lay, gc->site, w, &hf, err) : pv_halfspace_init(&hf, &gc->soil, w, err))
         return -1;
-    pv_quad Q; /* the footprint's nodes; receivers off it build their own */
-    if (pv_quad_build(&Q, &hf, q, 0.0, &gc->proj, err)) return -1;
-    if (st) *st = (pv_ground_stats){.nodes = Q.n};
-    int rc = 0;
-    /* The mixed case runs as its drained base, then condenses its pressure
-     * unknowns. With permeable in the list too, the base is computed once
-     * (the list without the mixed slot) and copied into the mixed slot. */
-    pv_hydraulic hyd[PV_HYD_COUNT];
-    int mixed = -1, perm = -1, nrun = 0, base = -1;
-    for (int h = 0; h < gc->nhyd; h++) {
-        if (gc->hyd[h] == PV_HYD_MIXED) mixed = h;
-        if (gc->hyd[h] == PV_HYD_PERMEABLE) perm = h;
-    }
-    for (int h = 0; h < gc->nhyd; h++)
-        if (!(h == mixed && perm >= 0)) hyd[nrun++] = gc->hyd[h] == PV_HYD_MIXED ? PV_HYD_PERMEABLE : gc->hyd[h];
-    for (int h = 0; h < nrun; h++)
-        if (hyd[h] == PV_HYD_PERMEABLE) base = h;
-    /* surface receivers on the footprint's nodes reuse the compliance's G, and
-     * so does the mixed surface (with the flux of its base) */
-    int keep = mixed >= 0;
-    for (size_t r = 0; r < gc->nr; r++) keep |= R && pv_receiver_on_footprint(&gc->rc[r], gc->proj.a);
-    double complex(*Gkeep)[4][4] = NULL, *Fhkeep = NULL;
-    if (C && keep &&
-        (!(Gkeep = malloc(Q.n * (size_t)nrun * sizeof *Gkeep)) ||
-         (mixed >= 0 && !(Fhkeep = malloc(Q.n * (size_t)nrun * sizeof *Fhkeep))))) {
-        free(Gkeep);
-        pv_quad_free(&Q);
-        return pv_fail(err, PV_ERR_RUNTIME, "out of memory keeping G at %zu nodes", Q.n);
-    }
-    /* with a table, the surface receivers' own nodes once: it counts them and
-     * the projection uses them */
-    int tabulate = gc->interp > 0 && !hf.top.is_static;
-    size_t nrq = R && tabulate ? gc->nr : 0;
-    pv_quad *own = calloc(nrq + 1, sizeof *own);
-    const pv_quad **rq = calloc(nrq + 1, sizeof *rq);
-    if (!own || !rq) rc = pv_fail(err, PV_ERR_RUNTIME, "out of memory for the receivers' nodes");
-    else if (nrq && receiver_quads(gc, &hf, q, &Q, own, rq, err)) rc = -1;
-    pv_green_table *tab = NULL;
-    if (!rc && tabulate && !(tab = surface_table(gc, &hf, q, &Q, nrq ? rq : NULL, nrun, hyd, mixed >= 0, err)))
-        rc = -1;
-    hf.tab = tab;
-    if (tab && st) {
-        pv_green_table_stats ts;
-        pv_green_table_get_stats(tab, &ts);
-        st->table_evals = ts.evals;
-        st->table_intervals = ts.intervals;
-    }
-    pv_mixed_blocks B = {0};
-    size_t N = pv_proj_size(gc->proj.M), nrm = R ? gc->nr : 0;
-    if (!rc && mixed >= 0 && pv_mixed_blocks_new(&B, gc->proj.M, gc->proj.pfun, nrm, err)) rc = -1;
-    if (!rc && C) rc = pv_project_compliance_keep(&hf, nrun, hyd, q, &Q, &gc->proj, C, Gkeep, Fhkeep, err);
-    pv_receivers_pressure rp = {B.K, base, B.Rp};
-    if (!rc && R && gc->nr)
-        rc = pv_project_receivers_pressure(&hf, nrun, hyd, q, &Q, nrq ? rq : NULL, &gc->proj, gc->nr, gc->rc,
-                                           (const double complex(*)[4][4])Gkeep, mixed >= 0 ? &rp : NULL, R, err);
-    if (!rc && nrun < gc->nhyd) { /* open the mixed slot: later blocks move up one, perm's is copied */
-        size_t lc = pv_ground_compliance_len(gc) / gc->nhyd, lr = pv_ground_receivers_len(gc) / gc->nhyd;
-        for (int h = gc->nhyd - 1; h > mixed; h--) {
-            if (C) memcpy(C + h * lc, C + (h - 1) * lc, lc * sizeof *C);
-            if (R) memcpy(R + h * lr, R + (h - 1) * lr, lr * sizeof *R);
-        }
-        if (C) memcpy(C + mixed * lc, C + perm * lc, lc * sizeof *C);
-        if (R) memcpy(R + mixed * lr, R + perm * lr, lr * sizeof *R);
-    }
-    if (!rc && mixed >= 0) {
-        pv_mixed_nodes kn = {(const double complex(*)[4][4])Gkeep, Fhkeep, nrun, base};
-        rc = pv_mixed_project(&hf, q, &Q, &gc->proj, Fhkeep ? &kn : NULL, &B, err);
-        pv_mixed_surface_pressure(&B, gc->proj.a, gc->rc);
-        if (!rc)
-            rc = pv_mixed_condense(&B, gc->proj.a, gc->soil.chi, q, C ? C + (size_t)mixed * N * N : NULL,
-                                   R ? R + (size_t)mixed * gc->nr * 4 * N : NULL, err);
-    }
-    pv_mixed_blocks_free(&B);
-    pv_green_table_free(tab);
-    for (size_t r = 0; own && r < nrq; r++) pv_quad_free(&own[r]); /* empty where Q served */
-    free(own);
-    free(rq);
-    free(Fhkeep);
-    free(Gkeep);
-    pv_quad_free(&Q);
+    q_work qw = {0}; /* the footprint's nodes; receivers off it build their own */
+    if (pv_quad_build(&qw.Q, &hf, q, 0.0, &gc->proj, err)) return -1;
+    if (st) *st = (pv_ground_stats){.nodes = qw.Q.n};
+    case_runs cr;
+    plan_runs(gc, &cr);
+    int rc = keep_green(gc, C != NULL, R != NULL, &cr, &qw, err);
+    if (!rc) rc = tabulate(gc, &hf, q, R != NULL, &cr, &qw, st, err);
+    if (!rc) rc = project_cases(gc, &hf, q, &cr, &qw, C, R, err);
+    q_work_free(&qw);
     return rc;
 }

@@ -121,75 +121,83 @@ void pv_mixed_blocks_free(pv_mixed_blocks *B)
     memset(B, 0, sizeof *B);
 }
 
-int pv_mixed_project(const pv_ground_freq *hf, double q, const pv_quad *Q, const pv_proj_opts *o,
-                     const pv_mixed_nodes *kept_nodes, pv_mixed_blocks *B, pv_err *err)
+/* Per chunk of nodes the mixed surface's sums are real matrix products (as
+ * in projection.c), with the node weight w folded into E:
+ *   Of (M x 4K) = f^T  [w phi_k (G_xh, G_zh)]   (x and z modes)
+ *   Og (M x 2K) = ig^T [w phi_k i G_yh]         (y modes)
+ *   Oh (K x 3K) = phi^T [w phi_k (F_h, p)]      (flux-pressure block, tail sum)
+ * The flux-per-traction block needs no sums of its own: by reciprocity
+ * F_x = -i w G_xh, F_y = -i w G_yh, F_z = i w G_zh at every (q, p). */
+enum { CH = 256 };
+typedef struct {
+    int M, K, nf, ng, nh;
+    double *fT, *gT, *pT, *Ef, *Eg, *Eh; /* one chunk: the transforms, the weighted G */
+    double *Of, *Og, *Oh;                /* the sums */
+} mixed_sums;
+
+static void mixed_sums_free(mixed_sums *S)
 {
-    const int M = o->M, K = B->K;
-    const size_t N = B->N;
-    const double a = o->a;
-    /* Per chunk of nodes the sums are real matrix products (as in projection.c),
-     * with the node weight w folded into E:
-     *   Of (M x 4K) = f^T  [w phi_k (G_xh, G_zh)]   (x and z modes)
-     *   Og (M x 2K) = ig^T [w phi_k i G_yh]         (y modes)
-     *   Oh (K x 3K) = phi^T [w phi_k (F_h, p)]      (flux-pressure block, tail sum)
-     * The flux-per-traction block needs no sums of its own: by reciprocity
-     * F_x = -i w G_xh, F_y = -i w G_yh, F_z = i w G_zh at every (q, p). */
-    enum { CH = 256 };
-    const int nf = 4 * K, ng = 2 * K, nh = 3 * K;
-    double *fT = malloc((size_t)CH * M * sizeof *fT), *gT = malloc((size_t)CH * M * sizeof *gT);
-    double *pT = malloc((size_t)CH * K * sizeof *pT);
-    double *Ef = malloc((size_t)CH * nf * sizeof *Ef), *Eg = malloc((size_t)CH * ng * sizeof *Eg);
-    double *Eh = malloc((size_t)CH * nh * sizeof *Eh);
-    double *Of = calloc((size_t)M * nf, sizeof *Of), *Og = calloc((size_t)M * ng, sizeof *Og);
-    double *Oh = calloc((size_t)K * nh, sizeof *Oh);
-    double *Sp = calloc((size_t)K * K, sizeof *Sp);
-    if (!fT || !gT || !pT || !Ef || !Eg || !Eh || !Of || !Og || !Oh || !Sp) {
-        free(fT); free(gT); free(pT); free(Ef); free(Eg); free(Eh); free(Of); free(Og); free(Oh); free(Sp);
-        return pv_fail(err, PV_ERR_RUNTIME, "out of memory projecting the mixed surface");
-    }
-    const pv_hydraulic perm = PV_HYD_PERMEABLE;
-    double complex Gn[4][4];
-    for (size_t n0 = 0; n0 < Q->n; n0 += CH) {
-        int nb = (int)(Q->n - n0 < CH ? Q->n - n0 : CH);
-        for (int t = 0; t < nb; t++) {
-            size_t n = n0 + (size_t)t;
-            double p = Q->p[n], w = Q->w[n] / M_PI;
-            const double complex (*G)[4] = (const double complex(*)[4])Gn;
-            double complex Fh;
-            if (kept_nodes) {
-                size_t at = n * (size_t)kept_nodes->stride + (size_t)kept_nodes->index;
-                G = (const double complex(*)[4])kept_nodes->G[at];
-                Fh = kept_nodes->Fh[at];
-            } else {
-                pv_green_cases_flux(hf, 1, &perm, q, p, &Gn, &Fh);
-            }
-            double *ph = pT + (size_t)t * K;
-            pv_pressure_transforms(K, a, p, ph);
-            pv_mode_transforms(M, a, p, fT + (size_t)t * M, gT + (size_t)t * M);
-            /* psi_m'(-p) is f_m' (x, z) or g_m'(-p) = i (i g_m') (y) */
-            const double complex vf[2] = {w * G[PV_UX][PV_TH], w * G[PV_UZ][PV_TH]};
-            const double complex vg = I * w * G[PV_UY][PV_TH], vh = w * Fh;
-            double *ef = Ef + (size_t)t * nf, *eg = Eg + (size_t)t * ng, *eh = Eh + (size_t)t * nh;
-            for (int k = 0; k < K; k++) {
-                for (int c = 0; c < 2; c++) {
-                    ef[2 * (c * K + k)] = creal(vf[c]) * ph[k];
-                    ef[2 * (c * K + k) + 1] = cimag(vf[c]) * ph[k];
-                }
-                eg[2 * k] = creal(vg) * ph[k];
-                eg[2 * k + 1] = cimag(vg) * ph[k];
-                eh[2 * k] = creal(vh) * ph[k];
-                eh[2 * k + 1] = cimag(vh) * ph[k];
-                eh[2 * K + k] = w * p * ph[k];
-            }
+    free(S->fT); free(S->gT); free(S->pT); free(S->Ef); free(S->Eg); free(S->Eh);
+    free(S->Of); free(S->Og); free(S->Oh);
+}
+
+static int mixed_sums_alloc(mixed_sums *S, int M, int K)
+{
+    S->M = M, S->K = K, S->nf = 4 * K, S->ng = 2 * K, S->nh = 3 * K;
+    S->fT = malloc((size_t)CH * M * sizeof *S->fT), S->gT = malloc((size_t)CH * M * sizeof *S->gT);
+    S->pT = malloc((size_t)CH * K * sizeof *S->pT);
+    S->Ef = malloc((size_t)CH * S->nf * sizeof *S->Ef), S->Eg = malloc((size_t)CH * S->ng * sizeof *S->Eg);
+    S->Eh = malloc((size_t)CH * S->nh * sizeof *S->Eh);
+    S->Of = calloc((size_t)M * S->nf, sizeof *S->Of), S->Og = calloc((size_t)M * S->ng, sizeof *S->Og);
+    S->Oh = calloc((size_t)K * S->nh, sizeof *S->Oh);
+    if (S->fT && S->gT && S->pT && S->Ef && S->Eg && S->Eh && S->Of && S->Og && S->Oh) return 0;
+    mixed_sums_free(S);
+    return -1;
+}
+
+/* Node t of the chunk: the transforms at p and the weighted drained-base G_.h and flux. */
+static void mixed_node(mixed_sums *S, int t, double a, double p, double w, const double complex (*G)[4],
+                       double complex Fh)
+{
+    const int K = S->K;
+    double *ph = S->pT + (size_t)t * K;
+    pv_pressure_transforms(K, a, p, ph);
+    pv_mode_transforms(S->M, a, p, S->fT + (size_t)t * S->M, S->gT + (size_t)t * S->M);
+    /* psi_m'(-p) is f_m' (x, z) or g_m'(-p) = i (i g_m') (y) */
+    const double complex vf[2] = {w * G[PV_UX][PV_TH], w * G[PV_UZ][PV_TH]};
+    const double complex vg = I * w * G[PV_UY][PV_TH], vh = w * Fh;
+    double *ef = S->Ef + (size_t)t * S->nf, *eg = S->Eg + (size_t)t * S->ng, *eh = S->Eh + (size_t)t * S->nh;
+    for (int k = 0; k < K; k++) {
+        for (int c = 0; c < 2; c++) {
+            ef[2 * (c * K + k)] = creal(vf[c]) * ph[k];
+            ef[2 * (c * K + k) + 1] = cimag(vf[c]) * ph[k];
         }
-        cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, M, nf, nb, 1.0, fT, M, Ef, nf, 1.0, Of, nf);
-        cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, M, ng, nb, 1.0, gT, M, Eg, ng, 1.0, Og, ng);
-        cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, K, nh, nb, 1.0, pT, K, Eh, nh, 1.0, Oh, nh);
+        eg[2 * k] = creal(vg) * ph[k];
+        eg[2 * k + 1] = cimag(vg) * ph[k];
+        eh[2 * k] = creal(vh) * ph[k];
+        eh[2 * k + 1] = cimag(vh) * ph[k];
+        eh[2 * K + k] = w * p * ph[k];
     }
-    const double complex iw = I * hf->top.omega;
+}
+
+static void mixed_chunk(mixed_sums *S, int nb)
+{
+    const int M = S->M, K = S->K, nf = S->nf, ng = S->ng, nh = S->nh;
+    cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, M, nf, nb, 1.0, S->fT, M, S->Ef, nf, 1.0, S->Of, nf);
+    cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, M, ng, nb, 1.0, S->gT, M, S->Eg, ng, 1.0, S->Og, ng);
+    cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, K, nh, nb, 1.0, S->pT, K, S->Eh, nh, 1.0, S->Oh, nh);
+}
+
+/* The blocks from the sums: C_TP and (by reciprocity) C_FT, C_FP and Sp,
+ * the tail's sum of p phi_k phi_k'. */
+static void mixed_blocks_from_sums(const mixed_sums *S, double omega, pv_mixed_blocks *B, double *Sp)
+{
+    const int M = S->M, K = S->K, nf = S->nf, ng = S->ng, nh = S->nh;
+    const size_t N = B->N;
+    const double complex iw = I * omega;
     for (int m = 0; m < M; m++)
         for (int k = 0; k < K; k++) {
-            const double *of = Of + (size_t)m * nf, *og = Og + (size_t)m * ng;
+            const double *of = S->Of + (size_t)m * nf, *og = S->Og + (size_t)m * ng;
             double complex cx = of[2 * k] + I * of[2 * k + 1], cz = of[2 * (K + k)] + I * of[2 * (K + k) + 1];
             double complex cy = og[2 * k] + I * og[2 * k + 1];
             B->Ctp[(size_t)m * K + k] = cx;
@@ -201,11 +209,43 @@ int pv_mixed_project(const pv_ground_freq *hf, double q, const pv_quad *Q, const
         }
     for (int k = 0; k < K; k++)
         for (int k2 = 0; k2 < K; k2++) {
-            const double *oh = Oh + (size_t)k * nh;
+            const double *oh = S->Oh + (size_t)k * nh;
             B->Cfp[k * K + k2] = oh[2 * k2] + I * oh[2 * k2 + 1];
             Sp[k * K + k2] = oh[2 * K + k2];
         }
-    free(fT); free(gT); free(pT); free(Ef); free(Eg); free(Eh); free(Of); free(Og); free(Oh);
+}
+
+int pv_mixed_project(const pv_ground_freq *hf, double q, const pv_quad *Q, const pv_proj_opts *o,
+                     const pv_mixed_nodes *kept_nodes, pv_mixed_blocks *B, pv_err *err)
+{
+    const int K = B->K;
+    mixed_sums S;
+    double *Sp = calloc((size_t)K * K, sizeof *Sp);
+    if (!Sp || mixed_sums_alloc(&S, o->M, K)) {
+        free(Sp);
+        return pv_fail(err, PV_ERR_RUNTIME, "out of memory projecting the mixed surface");
+    }
+    const pv_hydraulic perm = PV_HYD_PERMEABLE;
+    double complex Gn[4][4];
+    for (size_t n0 = 0; n0 < Q->n; n0 += CH) {
+        int nb = (int)(Q->n - n0 < CH ? Q->n - n0 : CH);
+        for (int t = 0; t < nb; t++) {
+            size_t n = n0 + (size_t)t;
+            const double complex (*G)[4] = (const double complex(*)[4])Gn;
+            double complex Fh;
+            if (kept_nodes) {
+                size_t at = n * (size_t)kept_nodes->stride + (size_t)kept_nodes->index;
+                G = (const double complex(*)[4])kept_nodes->G[at];
+                Fh = kept_nodes->Fh[at];
+            } else {
+                pv_green_cases_flux(hf, 1, &perm, q, Q->p[n], &Gn, &Fh);
+            }
+            mixed_node(&S, t, o->a, Q->p[n], Q->w[n] / M_PI, G, Fh);
+        }
+        mixed_chunk(&S, nb);
+    }
+    mixed_blocks_from_sums(&S, hf->top.omega, B, Sp);
+    mixed_sums_free(&S);
     /* the flux-pressure tail beyond P: F ~ F(P) p / P */
     double complex G[4][4], F[4];
     pv_green_surface_flux(hf, PV_HYD_PERMEABLE, q, Q->P, G, F);
