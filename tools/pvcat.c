@@ -36,8 +36,7 @@ static void apply_set(pv_frame *f, const char *set)
 
 int main(int argc, char **argv)
 {
-    pv_args *a = pv_tool_start(&tool, argc, argv);
-    pv_tool_refuse_terminal_output(&tool);
+    pv_args *a = pv_tool_start_writing(&tool, argc, argv);
     pv_err err = {0, ""};
     pv_frameset pick;
     if (pv_frameset_parse(&pick, pv_get_string(a, "frames"), &err) != 0)
@@ -48,9 +47,7 @@ int main(int argc, char **argv)
         apply_set(&probe, set);
         pv_frame_free(&probe);
     }
-    pv_writer *w = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
-    if (!w)
-        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    pv_writer *w = pv_tool_stdout_writer(&tool, a);
     uint64_t index = 0;
     size_t nf = pv_args_nfiles(a);
     for (size_t i = 0; i < (nf ? nf : 1) && !pv_frameset_done(&pick, index); i++) {

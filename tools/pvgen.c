@@ -124,8 +124,7 @@ static void fill(pv_frame *f, int func, uint64_t frame, size_t n1)
 
 int main(int argc, char **argv)
 {
-    pv_args *a = pv_tool_start(&tool, argc, argv);
-    pv_tool_refuse_terminal_output(&tool);
+    pv_args *a = pv_tool_start_writing(&tool, argc, argv);
     size_t n[3] = {(size_t)pv_get_int(a, "n1"), 1, 1};
     int naxes = 1;
     if (pv_is_set(a, "n2"))
@@ -140,9 +139,7 @@ int main(int argc, char **argv)
     if (count > PV_PAYLOAD_MAX_BYTES / pv_dtype_size(dtype))
         pv_tool_fail(&tool, PV_ERR_USAGE, "n1*n2*n3 = %llu elements exceed the frame limit",
                      (unsigned long long)count);
-    pv_writer *w = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
-    if (!w)
-        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    pv_writer *w = pv_tool_stdout_writer(&tool, a);
     pv_err err = {0, ""};
     long nframes = pv_get_int(a, "nframes");
     for (long k = 0; k < nframes; k++) {

@@ -645,15 +645,13 @@ static void history(const collected *c, const outcomp *oc, size_t noc, int hsel,
     pv_ifft_free(p);
 }
 
-/* The receiver spectrum (1/V) L_h((w - Omega_h)/V) (-i w)^k on f = w / 2 pi >= 0,
- * harmonics summed on one frequency grid. */
-static void spectrum(const collected *c, const outcomp *oc, size_t noc, int hsel, pv_frame *out)
+/* Each harmonic's offset on the first one's frequency grid (off[k], in
+ * steps df), and the grid's extent [lo, hi]; refuses harmonics that do not
+ * share one grid or lie too far apart. */
+static void harmonic_offsets(const collected *c, int hsel, double df, long *off, long *lo, long *hi)
 {
-    pv_err err = {0};
-    double df = c->dq * c->V / (2 * M_PI);
     size_t k0 = hsel >= 0 ? (size_t)hsel : 0;
-    double fbase = (c->omega[k0] + c->q[0] * c->V) / (2 * M_PI);
-    long lo = 0, hi = (long)c->nq - 1, *off = pv_tool_alloc(&tool, c->nk, sizeof *off);
+    *lo = 0, *hi = (long)c->nq - 1;
     for (size_t k = 0; k < c->nk; k++) {
         if (hsel >= 0 && (size_t)hsel != k)
             continue;
@@ -670,11 +668,45 @@ static void spectrum(const collected *c, const outcomp *oc, size_t noc, int hsel
                          "choose one with harmonic=", c->omega[k0] / (2 * M_PI),
                          c->omega[k] / (2 * M_PI), df);
         off[k] = lround(o);
-        if (off[k] < lo)
-            lo = off[k];
-        if (off[k] + (long)c->nq - 1 > hi)
-            hi = off[k] + (long)c->nq - 1;
+        if (off[k] < *lo)
+            *lo = off[k];
+        if (off[k] + (long)c->nq - 1 > *hi)
+            *hi = off[k] + (long)c->nq - 1;
     }
+}
+
+/* Sums the harmonics of component oc at receiver r, case h, into dst (nf
+ * frequencies from index first). */
+static void spectrum_series(const collected *c, const outcomp *oc, size_t r, size_t h, int hsel, const long *off,
+                            long first, size_t nf, double complex *dst)
+{
+    for (size_t k = 0; k < c->nk; k++) {
+        if (hsel >= 0 && (size_t)hsel != k)
+            continue;
+        size_t e = lidx(c, oc->base, r, h, k);
+        for (size_t n = 0; n < c->nq; n++) {
+            long i = (long)n + off[k] - first;
+            if (i < 0 || i >= (long)nf)
+                continue;
+            double w = c->omega[k] + c->q[n] * c->V;
+            double complex v = c->L[n * c->per + e] / c->V;
+            if (oc->deriv)
+                v *= oc->deriv == 1 ? -I * w : -w * w;
+            dst[i] += v;
+        }
+    }
+}
+
+/* The receiver spectrum (1/V) L_h((w - Omega_h)/V) (-i w)^k on f = w / 2 pi >= 0,
+ * harmonics summed on one frequency grid. */
+static void spectrum(const collected *c, const outcomp *oc, size_t noc, int hsel, pv_frame *out)
+{
+    pv_err err = {0};
+    double df = c->dq * c->V / (2 * M_PI);
+    size_t k0 = hsel >= 0 ? (size_t)hsel : 0;
+    double fbase = (c->omega[k0] + c->q[0] * c->V) / (2 * M_PI);
+    long lo, hi, *off = pv_tool_alloc(&tool, c->nk, sizeof *off);
+    harmonic_offsets(c, hsel, df, off, &lo, &hi);
     long first = lo; /* the first index with f >= 0 */
     while (first <= hi && fbase + (double)first * df < -1e-9 * df)
         first++;
@@ -686,24 +718,8 @@ static void spectrum(const collected *c, const outcomp *oc, size_t noc, int hsel
     double complex *S = out->data;
     for (size_t h = 0; h < c->nh; h++)
         for (size_t r = 0; r < c->nr; r++)
-            for (size_t o = 0; o < noc; o++) {
-                double complex *dst = S + nf * (o + noc * (r + c->nr * h));
-                for (size_t k = 0; k < c->nk; k++) {
-                    if (hsel >= 0 && (size_t)hsel != k)
-                        continue;
-                    size_t e = lidx(c, oc[o].base, r, h, k);
-                    for (size_t n = 0; n < c->nq; n++) {
-                        long i = (long)n + off[k] - first;
-                        if (i < 0 || i >= (long)nf)
-                            continue;
-                        double w = c->omega[k] + c->q[n] * c->V;
-                        double complex v = c->L[n * c->per + e] / c->V;
-                        if (oc[o].deriv)
-                            v *= oc[o].deriv == 1 ? -I * w : -w * w;
-                        dst[i] += v;
-                    }
-                }
-            }
+            for (size_t o = 0; o < noc; o++)
+                spectrum_series(c, &oc[o], r, h, hsel, off, first, nf, S + nf * (o + noc * (r + c->nr * h)));
     pv_frame_set_axis(out, 1, "f", nf, fbase + (double)first * df, df, "Hz");
     set_common_axes(out, c, oc, noc);
     pv_meta_set(&out->meta, "units",

@@ -200,70 +200,91 @@ static void print_stats(const pv_frame *f)
     printf("  nan=%llu inf=%llu\n", (unsigned long long)s.nan, (unsigned long long)s.inf);
 }
 
+/* What describe prints of a frame's sizes. */
+typedef struct {
+    uint64_t index, offset, decoded, stored, meta;
+    int deflated, axes_ok;
+    const char *comp;
+} frame_sizes;
+
+/* brief=y: one line per frame (and the history once per stream with meta=y). */
+static void describe_brief(const pv_frame *f, const frame_sizes *z, const pv_args *a)
+{
+    char ax[256];
+    axes_brief(f, ax, sizeof ax);
+    const char *qi = pv_meta_get(&f->meta, "q.index");
+    printf("%llu @%llu %s %s count=%llu %s bytes=%llu/%llu %s%s%s case=%016llx%s\n",
+           (unsigned long long)z->index, (unsigned long long)z->offset, pv_kind_name(f->kind),
+           pv_dtype_name(f->dtype), (unsigned long long)f->count, ax,
+           (unsigned long long)z->stored, (unsigned long long)z->decoded, z->comp, qi ? " q.index=" : "",
+           qi ? qi : "", (unsigned long long)pv_case_fingerprint(&f->meta),
+           z->axes_ok ? "" : "  PROBLEM: axes/payload mismatch");
+    if (z->index == 0 && pv_get_bool(a, "meta")) /* the history once per stream: how it was made */
+        for (size_t i = 0; i < f->meta.n; i++)
+            if (pv_meta_is_history_key(f->meta.kv[i].key))
+                printf("  %s: %s\n", f->meta.kv[i].key, f->meta.kv[i].val);
+}
+
+/* The case fingerprint, and the one stamped if the metadata was edited since. */
+static void print_case(const pv_frame *f)
+{
+    uint64_t fp = pv_case_fingerprint(&f->meta);
+    const char *stamped = pv_meta_get(&f->meta, PV_META_CASE_ID);
+    char mine[20];
+    snprintf(mine, sizeof mine, "%016llx", (unsigned long long)fp);
+    printf("  case: %s%s%s%s\n", mine, stamped && strcmp(stamped, mine) ? " (stamped " : "",
+           stamped && strcmp(stamped, mine) ? stamped : "",
+           stamped && strcmp(stamped, mine) ? ": metadata edited since)" : "");
+}
+
+/* The metadata besides the axes' own keys (k axes), history lines as they are. */
+static void print_meta(const pv_frame *f, int k)
+{
+    for (size_t i = 0; i < f->meta.n; i++) {
+        const pv_kv *kv = &f->meta.kv[i];
+        if (pv_meta_is_history_key(kv->key))
+            printf("  %s: %s\n", kv->key, kv->val);
+        else if (!pv_meta_is_axis_key(kv->key) || atoi(kv->key + strcspn(kv->key, "0123456789")) > k)
+            printf("  meta: %s=%s\n", kv->key, kv->val);
+    }
+}
+
+static void describe_full(const pv_frame *f, const frame_sizes *z, const pv_args *a, const pv_err *err)
+{
+    printf("frame %llu at byte %llu: kind=%s dtype=%s count=%llu\n", (unsigned long long)z->index,
+           (unsigned long long)z->offset, pv_kind_name(f->kind), pv_dtype_name(f->dtype),
+           (unsigned long long)f->count);
+    printf("  payload: %llu bytes decoded, %llu stored (%s", (unsigned long long)z->decoded,
+           (unsigned long long)z->stored, z->comp);
+    if (z->deflated && z->decoded)
+        printf(", %.1f%%", 100.0 * (double)z->stored / (double)z->decoded);
+    printf("); metadata %llu bytes\n", (unsigned long long)z->meta);
+    int k = pv_frame_naxes(f);
+    for (int i = 1; i <= k; i++)
+        print_axis(f, i);
+    print_case(f);
+    print_errors(f);
+    if (pv_get_bool(a, "meta")) print_meta(f, k);
+    if (pv_get_bool(a, "stats") && f->count)
+        print_stats(f);
+    if (!z->axes_ok)
+        printf("  PROBLEM: %s\n", err->msg);
+}
+
 static void describe(const pv_frame *f, uint64_t index, uint64_t offset, const pv_reader *r,
                      const pv_args *a, totals *tot)
 {
     pv_err err = {0, ""};
-    int axes_ok = pv_frame_check_axes(f, &err) == 0;
-    uint64_t decoded = f->count * pv_dtype_size(f->dtype);
-    uint64_t stored, meta = 0;
-    int deflated;
-    pv_reader_last(r, &stored, &deflated);
+    frame_sizes z = {.index = index, .offset = offset};
+    z.axes_ok = pv_frame_check_axes(f, &err) == 0;
+    z.decoded = f->count * pv_dtype_size(f->dtype);
+    pv_reader_last(r, &z.stored, &z.deflated);
     for (size_t i = 0; i < f->meta.n; i++)
-        meta += strlen(f->meta.kv[i].key) + strlen(f->meta.kv[i].val) + 2;
-    const char *comp = deflated ? "deflate" : "none";
-    if (pv_get_bool(a, "brief")) {
-        char ax[256];
-        axes_brief(f, ax, sizeof ax);
-        const char *qi = pv_meta_get(&f->meta, "q.index");
-        printf("%llu @%llu %s %s count=%llu %s bytes=%llu/%llu %s%s%s case=%016llx%s\n",
-               (unsigned long long)index, (unsigned long long)offset, pv_kind_name(f->kind),
-               pv_dtype_name(f->dtype), (unsigned long long)f->count, ax,
-               (unsigned long long)stored, (unsigned long long)decoded, comp, qi ? " q.index=" : "",
-               qi ? qi : "", (unsigned long long)pv_case_fingerprint(&f->meta),
-               axes_ok ? "" : "  PROBLEM: axes/payload mismatch");
-        if (index == 0 && pv_get_bool(a, "meta")) /* the history once per stream: how it was made */
-            for (size_t i = 0; i < f->meta.n; i++)
-                if (pv_meta_is_history_key(f->meta.kv[i].key))
-                    printf("  %s: %s\n", f->meta.kv[i].key, f->meta.kv[i].val);
-    } else {
-        printf("frame %llu at byte %llu: kind=%s dtype=%s count=%llu\n",
-               (unsigned long long)index, (unsigned long long)offset, pv_kind_name(f->kind),
-               pv_dtype_name(f->dtype), (unsigned long long)f->count);
-        printf("  payload: %llu bytes decoded, %llu stored (%s", (unsigned long long)decoded,
-               (unsigned long long)stored, comp);
-        if (deflated && decoded)
-            printf(", %.1f%%", 100.0 * (double)stored / (double)decoded);
-        printf("); metadata %llu bytes\n", (unsigned long long)meta);
-        int k = pv_frame_naxes(f);
-        for (int i = 1; i <= k; i++)
-            print_axis(f, i);
-        {
-            uint64_t fp = pv_case_fingerprint(&f->meta);
-            const char *stamped = pv_meta_get(&f->meta, PV_META_CASE_ID);
-            char mine[20];
-            snprintf(mine, sizeof mine, "%016llx", (unsigned long long)fp);
-            printf("  case: %s%s%s%s\n", mine, stamped && strcmp(stamped, mine) ? " (stamped " : "",
-                   stamped && strcmp(stamped, mine) ? stamped : "",
-                   stamped && strcmp(stamped, mine) ? ": metadata edited since)" : "");
-        }
-        print_errors(f);
-        if (pv_get_bool(a, "meta")) {
-            for (size_t i = 0; i < f->meta.n; i++) {
-                const pv_kv *kv = &f->meta.kv[i];
-                if (pv_meta_is_history_key(kv->key))
-                    printf("  %s: %s\n", kv->key, kv->val);
-                else if (!pv_meta_is_axis_key(kv->key) || atoi(kv->key + strcspn(kv->key,
-                                                            "0123456789")) > k)
-                    printf("  meta: %s=%s\n", kv->key, kv->val);
-            }
-        }
-        if (pv_get_bool(a, "stats") && f->count)
-            print_stats(f);
-        if (!axes_ok)
-            printf("  PROBLEM: %s\n", err.msg);
-    }
-    if (!axes_ok) {
+        z.meta += strlen(f->meta.kv[i].key) + strlen(f->meta.kv[i].val) + 2;
+    z.comp = z.deflated ? "deflate" : "none";
+    if (pv_get_bool(a, "brief")) describe_brief(f, &z, a);
+    else describe_full(f, &z, a, &err);
+    if (!z.axes_ok) {
         fprintf(stderr, "pvinfo: frame %llu at byte %llu: %s\n", (unsigned long long)index,
                 (unsigned long long)offset, err.msg);
         tot->problems++;

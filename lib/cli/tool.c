@@ -152,6 +152,21 @@ void pv_tool_refuse_terminal_output(const pv_tool *t)
                      t->name);
 }
 
+pv_args *pv_tool_start_writing(const pv_tool *t, int argc, char **argv)
+{
+    pv_args *a = pv_tool_start(t, argc, argv);
+    pv_tool_refuse_terminal_output(t);
+    return a;
+}
+
+pv_writer *pv_tool_stdout_writer(const pv_tool *t, const pv_args *a)
+{
+    pv_writer *w = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
+    if (!w)
+        pv_tool_fail(t, PV_ERR_RUNTIME, "out of memory");
+    return w;
+}
+
 FILE *pv_tool_open_path(const pv_tool *t, const char *path, const char **name)
 {
     if (!path || strcmp(path, "-") == 0) {

@@ -52,6 +52,14 @@ void pv_tool_read_one_frame(const pv_tool *t, const char *path, const char *what
 /* For tools that write frames: refuses (exit 2) when stdout is a terminal. */
 void pv_tool_refuse_terminal_output(const pv_tool *t);
 
+/* The start of a tool that writes frames: pv_tool_start, then
+ * pv_tool_refuse_terminal_output. */
+pv_args *pv_tool_start_writing(const pv_tool *t, int argc, char **argv);
+
+/* The frame writer on stdout at the deflate level of the tool's compress=
+ * parameter; dies on out of memory. */
+pv_writer *pv_tool_stdout_writer(const pv_tool *t, const pv_args *a);
+
 /* Reports a failed write on stream (EPIPE: exit 0 silently; else exit 1). */
 _Noreturn void pv_tool_write_error(const pv_tool *t, int errnum, const char *stream);
 

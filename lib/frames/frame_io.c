@@ -460,11 +460,11 @@ static int put_bytes(pv_writer *w, const void *buf, size_t n, pv_err *err)
     return 0;
 }
 
-int pv_write(pv_writer *w, const pv_frame *f, pv_err *err)
+/* What a frame must be before anything of it is written: a known kind and
+ * dtype, a bounded payload, complete metadata and finite numbers (unless it
+ * declares them). */
+static int check_writable(const pv_writer *w, const pv_frame *f, size_t es, pv_err *err)
 {
-    if (w->failed)
-        return write_error(w, w->failed, err);
-    size_t es = pv_dtype_size(f->dtype);
     if (!es || f->kind < 1 || f->kind > PV_KIND_MAX)
         return pv_fail(err, PV_ERR_RUNTIME, "cannot write a frame of kind %d, dtype %d",
                        (int)f->kind, (int)f->dtype);
@@ -486,6 +486,73 @@ int pv_write(pv_writer *w, const pv_frame *f, pv_err *err)
                                "failure upstream of this write)", w->name, (unsigned long long)w->frames,
                                j / (es / 8), isnan(d[j]) ? "NaN" : "infinite");
     }
+    return 0;
+}
+
+/* The payload as it is stored: little-endian bytes (swapped points to a
+ * copy when the host is not), then deflated if that shrinks it (packed). */
+typedef struct {
+    const unsigned char *body;
+    size_t stored;
+    unsigned flags;
+    unsigned char *swapped, *packed;
+} stored_payload;
+
+static int store_payload(const pv_writer *w, const pv_frame *f, size_t raw, stored_payload *sp, pv_err *err)
+{
+    const unsigned char *le = f->data;
+    *sp = (stored_payload){0};
+    if (!host_is_le() && raw) {
+        if (!(sp->swapped = malloc(raw))) return pv_fail(err, PV_ERR_RUNTIME, "out of memory for %zu bytes", raw);
+        memcpy(sp->swapped, f->data, raw);
+        swap64(sp->swapped, raw);
+        le = sp->swapped;
+    }
+    sp->body = le;
+    sp->stored = raw;
+    if (w->level > 0 && raw > 0) {
+        uLongf plen = compressBound((uLong)raw);
+        sp->packed = malloc(plen);
+        if (sp->packed && compress2(sp->packed, &plen, le, (uLong)raw, w->level) == Z_OK && plen < raw) {
+            sp->body = sp->packed;
+            sp->stored = plen;
+            sp->flags |= FLAG_DEFLATE;
+        }
+    }
+    return 0;
+}
+
+/* The header, the metadata, the payload and the trailing CRC, then a flush:
+ * downstream tools see each frame as soon as it is complete. */
+static int put_frame(pv_writer *w, const pv_frame *f, const char *meta, size_t meta_len, const stored_payload *sp,
+                     pv_err *err)
+{
+    unsigned char h[PV_FRAME_HEADER_BYTES];
+    memcpy(h, PV_FRAME_MAGIC, 4);
+    put16(h + 4, PV_FRAME_VERSION);
+    put16(h + 6, (uint16_t)f->kind);
+    put16(h + 8, (uint16_t)f->dtype);
+    put16(h + 10, (uint16_t)sp->flags);
+    put32(h + 12, (uint32_t)meta_len);
+    put64(h + 16, f->count);
+    put64(h + 24, sp->stored);
+    put32(h + 32, crc_update(0, h, 32));
+    unsigned char t[4];
+    put32(t, crc_update(crc_update(crc_update(0, h, sizeof h), meta, meta_len), sp->body, sp->stored));
+    if (put_bytes(w, h, sizeof h, err) || put_bytes(w, meta, meta_len, err) ||
+        put_bytes(w, sp->body, sp->stored, err) || put_bytes(w, t, 4, err))
+        return -1;
+    errno = 0;
+    if (fflush(w->fp) != 0) return write_error(w, errno, err);
+    return 0;
+}
+
+int pv_write(pv_writer *w, const pv_frame *f, pv_err *err)
+{
+    if (w->failed)
+        return write_error(w, w->failed, err);
+    size_t es = pv_dtype_size(f->dtype);
+    if (check_writable(w, f, es, err)) return -1;
     size_t raw = (size_t)f->count * es;
     char *meta;
     size_t meta_len;
@@ -496,58 +563,12 @@ int pv_write(pv_writer *w, const pv_frame *f, pv_err *err)
         return pv_fail(err, PV_ERR_RUNTIME, "frame metadata of %zu bytes exceeds the limit %u",
                        meta_len, PV_META_MAX_BYTES);
     }
-
-    /* The payload as little-endian bytes, then deflated if that shrinks it. */
-    const unsigned char *le = f->data;
-    unsigned char *swapped = NULL, *packed = NULL;
-    if (!host_is_le() && raw) {
-        if (!(swapped = malloc(raw))) {
-            free(meta);
-            return pv_fail(err, PV_ERR_RUNTIME, "out of memory for %zu bytes", raw);
-        }
-        memcpy(swapped, f->data, raw);
-        swap64(swapped, raw);
-        le = swapped;
-    }
-    const unsigned char *body = le;
-    size_t stored = raw;
-    unsigned flags = 0;
-    if (w->level > 0 && raw > 0) {
-        uLongf plen = compressBound((uLong)raw);
-        packed = malloc(plen);
-        if (packed && compress2(packed, &plen, le, (uLong)raw, w->level) == Z_OK && plen < raw) {
-            body = packed;
-            stored = plen;
-            flags |= FLAG_DEFLATE;
-        }
-    }
-
-    unsigned char h[PV_FRAME_HEADER_BYTES];
-    memcpy(h, PV_FRAME_MAGIC, 4);
-    put16(h + 4, PV_FRAME_VERSION);
-    put16(h + 6, (uint16_t)f->kind);
-    put16(h + 8, (uint16_t)f->dtype);
-    put16(h + 10, (uint16_t)flags);
-    put32(h + 12, (uint32_t)meta_len);
-    put64(h + 16, f->count);
-    put64(h + 24, stored);
-    put32(h + 32, crc_update(0, h, 32));
-    unsigned char t[4];
-    put32(t, crc_update(crc_update(crc_update(0, h, sizeof h), meta, meta_len), body, stored));
-
-    int rc = 0;
-    if (put_bytes(w, h, sizeof h, err) || put_bytes(w, meta, meta_len, err) ||
-        put_bytes(w, body, stored, err) || put_bytes(w, t, 4, err))
-        rc = -1;
+    stored_payload sp;
+    int rc = store_payload(w, f, raw, &sp, err);
+    if (rc == 0) rc = put_frame(w, f, meta, meta_len, &sp, err);
     free(meta);
-    free(swapped);
-    free(packed);
-    if (rc == 0) {
-        /* Downstream tools see each frame as soon as it is complete. */
-        errno = 0;
-        if (fflush(w->fp) != 0)
-            rc = write_error(w, errno, err);
-    }
+    free(sp.swapped);
+    free(sp.packed);
     if (rc == 0)
         w->frames++;
     return rc;
