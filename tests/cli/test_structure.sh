@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# The function-size rule (docs/ARCHITECTURE.md, "The size rule"): no function
+# in tools/ over 60 lines, none in lib/ over 80, measured from the line that
+# names it to its closing brace by universal-ctags' own C parser (Debian
+# universal-ctags, in .ci/deps; its absence fails the suite, never skips it).
+suite=structure
+. "$(dirname "$0")/lib.sh"
+
+# Tolerated while other branches shorten them (issue 22: pvassess, pvrlevels,
+# pvrough, pvrsample, pvload, pvdump, pvdisp, pvstat's print_text,
+# train.c's pv_train_parse, cli.c's parse_list, track/layer.c's columns and
+# ctx_init). THIS LIST MUST BE EMPTY once those branches are merged; a listed
+# function that no longer exceeds its limit fails the suite, so that the
+# list cannot go stale: delete its line with the change that shortens it.
+tolerated="
+tools/pvassess.c read_row
+tools/pvassess.c main
+tools/pvassess.c print_table
+tools/pvrlevels.c main
+tools/pvrough.c main
+tools/pvrsample.c main
+tools/pvload.c loaded_frame
+tools/pvload.c main
+tools/pvload.c set_reference
+tools/pvdump.c main
+tools/pvdump.c dump_text
+tools/pvdisp.c main
+tools/pvstat.c print_text
+lib/load/train.c pv_train_parse
+lib/cli/cli.c parse_list
+lib/track/layer.c columns
+lib/track/layer.c ctx_init
+"
+
+if ! ctags --version 2>/dev/null | grep -q 'Universal Ctags'; then
+    fail universal-ctags "universal-ctags is not installed (Debian: apt-get install universal-ctags; .ci/deps)"
+    exit 0
+fi
+
+# lines FILE...: "LINES FILE NAME" per function definition (C kind f: bodies only)
+lines() {
+    (cd "$top" && ctags --language-force=C --fields=+ne --c-kinds=f -o - "$@") |
+        awk -F'\t' '{ l = e = 0
+                      for (i = 4; i <= NF; i++) { if ($i ~ /^line:/) l = substr($i, 6); if ($i ~ /^end:/) e = substr($i, 5) }
+                      print (e > 0 ? e - l + 1 : -1), $2, $1 }'
+}
+(cd "$top" && ls tools/*.c tools/*.h lib/*/*.c lib/*/*.h 2>/dev/null) > files
+mapfile -t src < files
+lines "${src[@]}" > sizes
+# the parser must see what is there: every tool's main, and an end line for every function
+check parser-sees-every-main test "$(awk '$3 == "main"' sizes | wc -l)" -eq "$(ls "$top"/tools/*.c | wc -l)"
+check parser-sees-every-end test -z "$(awk '$1 < 1' sizes)"
+# a check that can fail: the measure of a function whose length is known
+check parser-measures-lines test "$(awk '$2 == "lib/ground/groundfreq.c" && $3 == "pv_ground_media" { print $1 }' sizes)" = 4
+
+over=$(awk '($2 ~ /^tools\// && $1 > 60) || ($2 ~ /^lib\// && $1 > 80) { print $2, $3, $1 }' sizes)
+new="" stale=""
+while read -r f n c; do
+    [ -n "$f" ] || continue
+    grep -qx "$f $n" <<< "$tolerated" || new="$new $f:$n ($c lines)"
+done <<< "$over"
+while read -r f n; do
+    [ -n "$f" ] || continue
+    grep -q "^$f $n " <<< "$over" || stale="$stale $f:$n"
+done <<< "$tolerated"
+check tools-at-most-60-lib-at-most-80 test -z "$new"
+[ -z "$new" ] || echo "  over the limit:$new"
+check tolerated-list-not-stale test -z "$stale"
+[ -z "$stale" ] || echo "  listed but within the limit now (delete from the list):$stale"
