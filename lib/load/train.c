@@ -319,17 +319,3 @@ int pv_train_read_file(const char *path, pv_train *t, pv_err *err)
     free(buf);
     return rc;
 }
-
-int pv_train_get(const char *name_or_path, pv_train *t, pv_err *err)
-{
-    if (pv_train_preset(name_or_path, t, NULL) == 0)
-        return 0;
-    if (!strchr(name_or_path, '/') && !strchr(name_or_path, '.')) {
-        FILE *fp = fopen(name_or_path, "rb");
-        if (!fp)
-            return pv_fail(err, PV_ERR_USAGE, "unknown train '%s': not a preset (%s) nor a file",
-                           name_or_path, pv_train_preset_names());
-        fclose(fp);
-    }
-    return pv_train_read_file(name_or_path, t, err);
-}

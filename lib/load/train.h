@@ -30,7 +30,9 @@ typedef struct {
 int pv_train_parse(const char *text, const char *fname, pv_train *t, pv_err *err);
 /* Reads and parses a train file (at most 1 MiB). */
 int pv_train_read_file(const char *path, pv_train *t, pv_err *err);
-/* A built-in train (pv_train_preset_names lists them). */
+/* A built-in train (pv_train_preset_names lists them). These and
+ * pv_train_get live in trainpreset.c, above the rest (train.c), which
+ * knows nothing of the presets. */
 int pv_train_preset(const char *name, pv_train *t, pv_err *err);
 const char *pv_train_preset_names(void);
 /* The preset by name, else the file at that path. */

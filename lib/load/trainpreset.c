@@ -159,3 +159,19 @@ int pv_train_preset(const char *name, pv_train *t, pv_err *err)
     return pv_fail(err, PV_ERR_USAGE, "unknown train preset '%s' (%s)", name,
                    pv_train_preset_names());
 }
+
+/* A name is a preset, else a file (train.c reads it): the one place that
+ * knows both, so that train.c needs nothing of the presets. */
+int pv_train_get(const char *name_or_path, pv_train *t, pv_err *err)
+{
+    if (pv_train_preset(name_or_path, t, NULL) == 0)
+        return 0;
+    if (!strchr(name_or_path, '/') && !strchr(name_or_path, '.')) {
+        FILE *fp = fopen(name_or_path, "rb");
+        if (!fp)
+            return pv_fail(err, PV_ERR_USAGE, "unknown train '%s': not a preset (%s) nor a file",
+                           name_or_path, pv_train_preset_names());
+        fclose(fp);
+    }
+    return pv_train_read_file(name_or_path, t, err);
+}

@@ -25,6 +25,7 @@
 #include <stddef.h>
 
 #include "pv_common.h"
+#include "rfft.h"
 
 #define PV_TAU_FAST 0.125 /* s */
 #define PV_KB_F0 5.6      /* Hz */
@@ -36,28 +37,6 @@
 
 /* Running rms with time constant tau (s); out may equal x. */
 void pv_running_rms(const double *x, size_t n, double dt, double tau, double *out);
-
-/* A real-signal FFT workspace for series of one length (state in a struct,
- * plans made once). */
-typedef struct pv_rfft pv_rfft;
-pv_rfft *pv_rfft_new(size_t n, pv_err *err);
-void pv_rfft_free(pv_rfft *w);
-
-/* out = the periodic series x filtered by H(f) (Hz; H for exp(+i 2 pi f t),
- * a causal filter's H(s) at s = i 2 pi f); out may equal x. */
-typedef double complex (*pv_response_fn)(double f, const void *ctx);
-void pv_rfft_filter(pv_rfft *w, const double *x, double dt, pv_response_fn H, const void *ctx, double *out);
-
-/* A record's ends joined: the periodic extension of a window that cuts a
- * slowly decaying tail (the quasi-static bowl under hysteretic damping
- * decays as 1/x) jumps at the wrap, and the jump's 1/f spectrum would fill
- * every band. A wrap step larger than twice every step inside the record is
- * such a jump: out = x plus the ramp that removes it (beyond the ends' mean
- * slope); any other record is copied unchanged. out may equal x. */
-void pv_ends_joined(const double *x, size_t n, double *out);
-/* pv_rfft_filter of the record with its ends joined: the standards'
- * weightings (weighting.h) and the band levels filter this way. */
-void pv_rfft_filter_joined(pv_rfft *w, const double *x, double dt, pv_response_fn H, const void *ctx, double *out);
 
 /* KB weighting (the high pass above, corner f0 Hz) of x into out (may equal x). */
 void pv_kb_weight_fft(pv_rfft *w, const double *x, double dt, double f0, double *out);

@@ -19,7 +19,7 @@
 
 #include <complex.h>
 
-#include "vibmeasure.h"
+#include "rfft.h"
 
 typedef enum { PV_WEIGHT_OF_VELOCITY, PV_WEIGHT_OF_ACCELERATION } pv_weight_of;
 
