@@ -97,7 +97,7 @@ $(B)/%.o: %.c
 # textbook division (no rescaling, no Annex G special cases) is safe and
 # inlined instead of a libgcc call per operation (measured in make bench);
 # every file of the media, their waves, solver and kinds, and the projection
-CX_LIMITED  := medium waves smallsolve groundfreq green halfspace layered projection
+CX_LIMITED  := medium waves smallsolve groundfreq green halfspace layered projection footprint
 $(CX_LIMITED:%=$(B)/lib/ground/%.o): PV_CX_FLAGS = -fcx-limited-range
 
 $(VERSION_OBJ): $(VERSION_H)

@@ -22,16 +22,6 @@
 
 #define PV_PFUN_MAX 64 /* pressure functions: an upper bound on K */
 
-/* phi_k(y) (zero outside |y| < a). */
-double pv_pressure_function(int k, double a, double y);
-
-/* Transforms phi_k^(p) = int phi_k(y) e^{-ipy} dy = (-1)^k pi a (2k + 1) J_{2k+1}(pa) / (pa)
- * for k = 0 .. K-1 at once (real and even in p). */
-void pv_pressure_transforms(int K, double a, double p, double *phi);
-
-/* Gram matrix entry int phi_k phi_k' dy, in closed form. */
-double pv_pressure_gram(int k, int k2, double a);
-
 /* The blocks of the extended ground system for one q, on the drained base:
  *   Ctp[(i,m') * K + k] = int u_i psi_m' dy per unit c_k        (N x K)
  *   Cft[k * N + (j,m)]  = int F phi_k dy per unit modal traction (K x N)

@@ -10,7 +10,6 @@
  * (J1, K1 for the components odd in p). The sums over quadrature nodes are
  * real-by-complex matrix products. */
 #include "projection.h"
-#include "mixed.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -25,36 +24,6 @@ static const double gl_x[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255
 static const double gl_w[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
                                0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
                                0.2223810344533745, 0.1012285362903763};
-
-/* sin(x)/x, accurate for every x (its Taylor series near 0). */
-static double sinc(double x)
-{
-    double x2 = x * x;
-    return fabs(x) < 1e-4 ? 1.0 - x2 / 6.0 * (1.0 - x2 / 20.0) : sin(x) / x;
-}
-
-/* s / D_m = sin(p a) / (p^2 - p_m^2), without cancellation near p = +-p_m:
- * sin(p a) = sigma_m sin((p -+ p_m) a), so s / D_m = sigma_m a sinc((p -+ p_m) a) / (p +- p_m),
- * taking the sign of the root nearer p. Needs m >= 1. */
-static double s_over_D(int m, double a, double p)
-{
-    double pm = m * M_PI / a, sg = (m & 1) ? -1.0 : 1.0;
-    return p >= 0 ? sg * a * sinc((p - pm) * a) / (p + pm) : sg * a * sinc((p + pm) * a) / (p - pm);
-}
-
-double pv_mode_f(int m, double a, double p)
-{
-    if (m == 0) return 2.0 * a * sinc(p * a); /* its limit 2 a at p = 0 included */
-    double sg = (m & 1) ? -1.0 : 1.0;
-    return sg * 2.0 * p * s_over_D(m, a, p);
-}
-
-double complex pv_mode_g(int m, double a, double p)
-{
-    if (m == 0) return 0;
-    double pm = m * M_PI / a, sg = (m & 1) ? -1.0 : 1.0;
-    return -I * sg * 2.0 * pm * s_over_D(m, a, p);
-}
 
 static int push_node(pv_quad *Q, double p, double w)
 {
@@ -396,30 +365,6 @@ int pv_project_receivers(const pv_ground_freq *hf, pv_hydraulic hyd, double q, c
     return pv_project_receivers_cases(hf, 1, &hyd, q, Q, o, nr, rc, NULL, R, err);
 }
 
-/* s / D_m for m = 0 .. M-1 from one sin(p a): s / D_m = sin(p a) / ((p - p_m)(p + p_m)),
- * with the sinc form (s_over_D) where p is within 1e-4 / a of p_m. */
-static void s_over_D_all(int M, double a, double p, double s, double *sm)
-{
-    sm[0] = 0.0; /* mode 0 goes through f_0 */
-    for (int m = 1; m < M; m++) {
-        double pm = m * M_PI / a, d = p - pm;
-        sm[m] = fabs(d * a) < 1e-4 ? s_over_D(m, a, p) : s / (d * (p + pm));
-    }
-}
-
-void pv_mode_transforms(int M, double a, double p, double *f, double *ig)
-{
-    double *sm = f; /* s / D_m first, then overwritten mode by mode */
-    s_over_D_all(M, a, p, sin(p * a), sm);
-    for (int m = 1; m < M; m++) {
-        double sg = (m & 1) ? -2.0 : 2.0, v = sm[m];
-        f[m] = sg * p * v;
-        ig[m] = sg * (m * M_PI / a) * v;
-    }
-    f[0] = 2.0 * a * sinc(p * a);
-    ig[0] = 0.0;
-}
-
 /* Per node t of a chunk: A[t][i][j][re, im] = w cos|i sin(p y) G_ij for
  * j in (x, z) (16 reals) and for j = y (8 reals); F[t][m] = f_m(p),
  * Gm[t][m] = i g_m(p) (real). The sums over nodes are then two real matrix
@@ -436,13 +381,13 @@ int pv_project_receivers_cases(const pv_ground_freq *hf, int nhyd, const pv_hydr
  * functions f_m, g_m per node, G times the weight and the phase per case
  * (x, z columns and y apart), the products per chunk, and per node. */
 typedef struct {
-    double *F, *Gm, *Axz, *Ay, *Oxz, *Oy, *sm, *phi;
+    double *F, *Gm, *Axz, *Ay, *Oxz, *Oy, *phi;
     double complex (*Gc)[4][4];
 } recv_space;
 
 static void recv_free(recv_space *ws)
 {
-    free(ws->F); free(ws->Gm); free(ws->Axz); free(ws->Ay); free(ws->Oxz); free(ws->Oy); free(ws->sm);
+    free(ws->F); free(ws->Gm); free(ws->Axz); free(ws->Ay); free(ws->Oxz); free(ws->Oy);
     free(ws->Gc); free(ws->phi);
 }
 
@@ -452,26 +397,11 @@ static int recv_alloc(recv_space *ws, int M, int nhyd, int K)
     ws->Axz = malloc((size_t)nhyd * CHUNK * 16 * sizeof *ws->Axz);
     ws->Ay = malloc((size_t)nhyd * CHUNK * 8 * sizeof *ws->Ay);
     ws->Oxz = malloc((size_t)16 * M * sizeof *ws->Oxz), ws->Oy = malloc((size_t)8 * M * sizeof *ws->Oy);
-    ws->sm = malloc((size_t)M * sizeof *ws->sm);
     ws->Gc = malloc((size_t)nhyd * sizeof *ws->Gc);
     ws->phi = malloc((size_t)K * sizeof *ws->phi);
-    if (ws->F && ws->Gm && ws->Axz && ws->Ay && ws->Oxz && ws->Oy && ws->sm && ws->Gc && ws->phi) return 0;
+    if (ws->F && ws->Gm && ws->Axz && ws->Ay && ws->Oxz && ws->Oy && ws->Gc && ws->phi) return 0;
     recv_free(ws);
     return -1;
-}
-
-/* The footprint's mode functions at p: f_m = sg 2 p sm, g_m = -i sg 2 p_m sm,
- * so i g_m = sg 2 p_m sm (g holds that); f_0 = 2 a sinc(p a). */
-static void node_modes(int M, double a, double p, double *sm, double *f, double *g)
-{
-    s_over_D_all(M, a, p, sin(p * a), sm);
-    f[0] = 2.0 * a * sinc(p * a);
-    g[0] = 0.0;
-    for (int m = 1; m < M; m++) {
-        double sg = (m & 1) ? -2.0 : 2.0;
-        f[m] = sg * p * sm[m];
-        g[m] = sg * (m * M_PI / a) * sm[m];
-    }
 }
 
 /* G_ij phi_jm is odd in p exactly when i = y (for every j): even parts pair
@@ -533,7 +463,7 @@ static void project_receiver(const pv_ground_freq *hf, int nhyd, const pv_hydrau
             if (Gkeep) G = Gkeep + n * (size_t)nhyd; /* the compliance's own G */
             else pv_green_cases(hf, nhyd, hyd, q, p, z, ws->Gc);
             double w = Qr->w[n] / M_PI, cy = cos(p * y), sy = sin(p * y);
-            node_modes(M, a, p, ws->sm, ws->F + (size_t)t * M, ws->Gm + (size_t)t * M);
+            pv_mode_transforms(M, a, p, ws->F + (size_t)t * M, ws->Gm + (size_t)t * M); /* f_m, i g_m */
             if (rp) { /* the pressure functions: even, like f_m */
                 pv_pressure_transforms(rp->K, a, p, ws->phi);
                 double complex *Rr = rp->Rp + r * 4 * (size_t)rp->K;

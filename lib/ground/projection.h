@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "footprint.h"
 #include "green.h"
 
 typedef struct {
@@ -103,13 +104,5 @@ int pv_project_receivers_pressure(const pv_ground_freq *hf, int nhyd, const pv_h
  * be freed), -1 on error. */
 int pv_receiver_quad(const pv_ground_freq *hf, double q, const pv_quad *Q, const pv_proj_opts *o,
                      const pv_receiver *r, pv_quad *Qr, pv_err *err);
-
-/* f_m(p) and i g_m(p) (real) for m = 0 .. M-1 at once (one sin(p a)). */
-void pv_mode_transforms(int M, double a, double p, double *f, double *ig);
-
-/* Footprint transforms of the mode functions (for tests and pvcouple):
- * f_m(p) = int cos(p_m y) e^{-ipy} dy, g_m(p) = int sin(p_m y) e^{-ipy} dy over |y| < a. */
-double pv_mode_f(int m, double a, double p);
-double complex pv_mode_g(int m, double a, double p);
 
 #endif

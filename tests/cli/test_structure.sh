@@ -67,3 +67,19 @@ check tools-at-most-60-lib-at-most-80 test -z "$new"
 [ -z "$new" ] || echo "  over the limit:$new"
 check tolerated-list-not-stale test -z "$stale"
 [ -z "$stale" ] || echo "  listed but within the limit now (delete from the list):$stale"
+
+# No circles between the library's files: a file never calls into one that
+# calls it back (directly or around a loop). Each object's undefined symbols
+# are resolved to the object of its layer's archive that defines them, and
+# the "needs" pairs must sort (tsort finds any loop).
+arch=$(dirname "${PV_BIN:-$top/build/rel/bin}")/lib
+for a in "$arch"/libpv*.a; do
+    nm -A "$a" 2>/dev/null | awk '{ split($1, p, ":"); o = p[2]
+        if ($(NF-1) == "U") need[o] = need[o] " " $NF; else if ($(NF-1) ~ /^[TDBR]$/) def[$NF] = o }
+        END { for (o in need) { n = split(need[o], s, " "); for (i = 1; i <= n; i++)
+                  if ((s[i] in def) && def[s[i]] != o) print o, def[s[i]] } }'
+done | sort -u > needs
+check objects-were-read test "$(wc -l < needs)" -gt 20
+loops=$(tsort needs 2>&1 >/dev/null | grep -v "input contains a loop" | sed 's/^tsort: //' | tr '\n' ' ')
+check no-file-calls-back test -z "$loops"
+[ -z "$loops" ] || echo "  files in a loop: $loops"
