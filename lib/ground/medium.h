@@ -82,7 +82,7 @@ int pv_medium_init(pv_medium *m, const pv_soil *s, double omega, pv_err *err);
  * has k for its wave number exactly, as the wave basis forms gamma^2.
  * pv_medium_damped: m with its damping ratio moved by eps (either sign).
  * pv_medium_limit_step: the eps for that wave in a layer of thickness h:
- * |gamma h| = 1e-3 at it, so the round-off of the nearly repeated wave,
+ * |gamma h| = 1e-3 at it (eps at most 1e-4, for thin layers), so the round-off of the nearly repeated wave,
  * 1e-16 / |gamma h|, stays near 1e-13 and the truncation, eps^4 times the
  * response's fourth derivative in the damping, below it (tests/unit/test_own_waves.c). */
 int pv_medium_own_wave(const pv_medium *m, double k);
