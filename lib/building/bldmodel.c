@@ -12,10 +12,10 @@
 
 static int compliance_at(pv_bld_ground *g, const pv_soil *soil, const pv_site *site, size_t j, pv_err *err)
 {
-    pv_hs_freq hf;
+    pv_ground_freq hf;
     pv_layers_freq lay;
     double w = 2 * M_PI * g->f[j];
-    if (site ? pv_layers_freq_init(&lay, site, w, &hf, err) : pv_hs_freq_init(&hf, soil, w, err))
+    if (site ? pv_layers_freq_init(&lay, site, w, &hf, err) : pv_halfspace_init(&hf, soil, w, err))
         return -1;
     for (int h = 0; h < g->nh; h++)
         if (pv_foundation_compliance(&hf, g->hyd[h], &g->F, 1e-7, g->C + 3 * (j + g->nf * (size_t)h), err))

@@ -27,7 +27,7 @@ void pv_foundation_nodes(double y0, double b, int n, double *y)
  * horizontal (the direction average of G_rr and the SH term) and the
  * vertical compliance. */
 typedef struct {
-    const pv_hs_freq *hf;
+    const pv_ground_freq *hf;
     pv_hydraulic hyd;
     double a;
 } integrand;
@@ -35,7 +35,7 @@ typedef struct {
 static void eval_kG(const integrand *it, double k, double complex g[2])
 {
     double complex A[3][3], sh;
-    pv_hs_green_rotated(it->hf, it->hyd, k, 0.0, A, &sh);
+    pv_green_rotated(it->hf, it->hyd, k, 0.0, A, &sh);
     g[0] = 0.5 * k * (A[0][0] + sh);
     g[1] = k * A[1][1];
 }
@@ -117,13 +117,13 @@ static double si_tail(double x)
 
 /* The largest and the smallest shear wave number of the ground's media at
  * hf's frequency (0, 0 statically). */
-static void wave_numbers(const pv_hs_freq *hf, double *kmax, double *ksmin)
+static void wave_numbers(const pv_ground_freq *hf, double *kmax, double *ksmin)
 {
     *kmax = 0;
     *ksmin = INFINITY;
-    int n = hf->lay ? hf->lay->nl + 1 : 1;
+    int n = pv_ground_media(hf);
     for (int i = 0; i < n; i++) {
-        const pv_hs_freq *m = hf->lay ? &hf->lay->f[i] : hf;
+        const pv_medium *m = pv_ground_medium(hf, i);
         if (m->is_static || m->omega == 0)
             continue;
         for (int j = 0; j < 3; j++)
@@ -133,7 +133,7 @@ static void wave_numbers(const pv_hs_freq *hf, double *kmax, double *ksmin)
     }
 }
 
-int pv_foundation_compliance(const pv_hs_freq *hf, pv_hydraulic hyd, const pv_foundation *F, double tol,
+int pv_foundation_compliance(const pv_ground_freq *hf, pv_hydraulic hyd, const pv_foundation *F, double tol,
                              double complex C[3], pv_err *err)
 {
     double a = pv_foundation_radius(F);

@@ -45,7 +45,7 @@ double pv_foundation_radius(const pv_foundation *F);
  * C[0] = u_x / P_x, C[1] = u_y / P_y, C[2] = u_z / P_z (m/N). tol: the
  * quadrature's relative tolerance (1e-6 is plenty). Fails on a non-finite
  * result (an undamped ground puts the Rayleigh pole on the path). */
-int pv_foundation_compliance(const pv_hs_freq *hf, pv_hydraulic hyd, const pv_foundation *F, double tol,
+int pv_foundation_compliance(const pv_ground_freq *hf, pv_hydraulic hyd, const pv_foundation *F, double tol,
                              double complex C[3], pv_err *err);
 
 /* The inertial transfer U / u* = K / (K - w^2 M) = 1 / (1 - w^2 M C). */

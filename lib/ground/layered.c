@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cnum.h"
+#include "smallsolve.h"
 #include "waves.h"
 
 int pv_site_check(const pv_site *s, pv_err *err)
@@ -24,7 +25,9 @@ int pv_site_check(const pv_site *s, pv_err *err)
     return pv_soil_check(&s->half, err);
 }
 
-int pv_layers_freq_init(pv_layers_freq *L, const pv_site *s, double omega, pv_hs_freq *top, pv_err *err)
+static const pv_ground_kind layered_kind;
+
+int pv_layers_freq_init(pv_layers_freq *L, const pv_site *s, double omega, pv_ground_freq *g, pv_err *err)
 {
     if (pv_site_check(s, err)) return -1;
     if (omega == 0.0)
@@ -34,11 +37,13 @@ int pv_layers_freq_init(pv_layers_freq *L, const pv_site *s, double omega, pv_hs
     double z = 0;
     for (int i = 0; i <= s->nl; i++) {
         L->ztop[i] = z;
-        if (pv_hs_freq_init(&L->f[i], i < s->nl ? &s->layer[i] : &s->half, omega, err)) return -1;
+        if (pv_medium_init(&L->f[i], i < s->nl ? &s->layer[i] : &s->half, omega, err)) return -1;
         if (i < s->nl) z += s->h[i];
     }
-    *top = L->f[0];
-    top->lay = L;
+    memset(g, 0, sizeof *g);
+    g->top = L->f[0];
+    g->kind = &layered_kind;
+    g->model = L;
     return 0;
 }
 
@@ -157,9 +162,9 @@ static double complex prepare_media(const pv_layers_freq *L, double k, medium *m
     return sh_recursion(L, md);
 }
 
-/* The hydraulic row of the case on a state (halfspace.c's hyd_row; mixed runs
- * as its drained base). */
-static double complex hyd_row_state(const pv_hs_freq *top, pv_hydraulic hyd, const double complex s[6])
+/* The hydraulic row of the case on a state (medium.h's surface conditions;
+ * mixed runs as its drained base). */
+static double complex hyd_row_state(const pv_medium *top, pv_hydraulic hyd, const double complex s[6])
 {
     switch (hyd) {
     case PV_HYD_IMPERMEABLE: return s[5];
@@ -174,7 +179,7 @@ static double complex hyd_row_state(const pv_hs_freq *top, pv_hydraulic hyd, con
 static void solve_psv(const pv_layers_freq *L, const medium *md, pv_hydraulic hyd, size_t nz,
                       const double *z, double complex (*A)[3][3], double complex Fr[3])
 {
-    const pv_hs_freq *top = &L->f[0];
+    const pv_medium *top = &L->f[0];
     const medium *m0 = &md[0];
     int n0 = m0->n;
     /* surface: sigma_rz(0) = -t_r, sigma_zz(0) = -t_z, the hydraulic row = h */
@@ -250,8 +255,8 @@ static void solve_sh(const pv_layers_freq *L, const medium *md, double complex Z
     }
 }
 
-void pv_layers_green_rotated(const pv_layers_freq *L, pv_hydraulic hyd, double k, size_t nz,
-                             const double *z, double complex (*A)[3][3], double complex *sh)
+static void rotated_exact(const pv_layers_freq *L, pv_hydraulic hyd, double k, size_t nz, const double *z,
+                          double complex (*A)[3][3], double complex *sh)
 {
     medium md[PV_SITE_LAYERS_MAX + 1];
     double complex Z0 = prepare_media(L, k, md);
@@ -259,11 +264,115 @@ void pv_layers_green_rotated(const pv_layers_freq *L, pv_hydraulic hyd, double k
     if (sh) solve_sh(L, md, Z0, nz, z, sh);
 }
 
-void pv_layers_green_cases(const pv_layers_freq *L, int nhyd, const pv_hydraulic *hyd, double k, double z,
-                           double complex (*A)[3][3], double complex *sh, double complex (*Fr)[3])
+static void cases_exact(const pv_layers_freq *L, int nhyd, const pv_hydraulic *hyd, double k, double z,
+                        double complex (*A)[3][3], double complex *sh, double complex (*Fr)[3])
 {
     medium md[PV_SITE_LAYERS_MAX + 1];
     double complex Z0 = prepare_media(L, k, md);
     for (int h = 0; h < nhyd; h++) solve_psv(L, md, hyd[h], 1, &z, A + h, Fr ? Fr[h] : NULL);
     solve_sh(L, md, Z0, 1, &z, sh);
 }
+
+/* Whether k is a layer's own wave number (medium.h), where the response is
+ * evaluated by its limit. The half-space's own are branch points that the
+ * wave basis evaluates itself. */
+static int at_own_wave(const pv_layers_freq *L, double k)
+{
+    for (int i = 0; i < L->nl; i++)
+        if (pv_medium_own_wave(&L->f[i], k)) return 1;
+    return 0;
+}
+
+/* The limit's evaluations (medium.h): the layers at their own wave number
+ * damped by s_n eps, weighted w_n: (4 M(eps) - M(2 eps)) / 3, M the mean of +-. */
+#define LIMIT_N 4
+static const double limit_s[LIMIT_N] = {1.0, -1.0, 2.0, -2.0};
+static const double limit_w[LIMIT_N] = {2.0 / 3.0, 2.0 / 3.0, -1.0 / 6.0, -1.0 / 6.0};
+
+static void limit_site(const pv_layers_freq *L, double k, double s, pv_layers_freq *P)
+{
+    *P = *L;
+    for (int i = 0; i < L->nl; i++) {
+        int wave = pv_medium_own_wave(&L->f[i], k);
+        if (wave) pv_medium_damped(&L->f[i], s * pv_medium_limit_step(&L->f[i], wave, L->ztop[i + 1] - L->ztop[i]),
+                                   &P->f[i]);
+    }
+}
+
+static void accumulate(double complex *acc, const double complex *v, size_t n, double w, int first)
+{
+    for (size_t i = 0; i < n; i++) acc[i] = (first ? 0 : acc[i]) + w * v[i];
+}
+
+void pv_layers_green_rotated(const pv_layers_freq *L, pv_hydraulic hyd, double k, size_t nz,
+                             const double *z, double complex (*A)[3][3], double complex *sh)
+{
+    if (!at_own_wave(L, k)) {
+        rotated_exact(L, hyd, k, nz, z, A, sh);
+        return;
+    }
+    pv_layers_freq P;
+    for (size_t iz = 0; iz < nz; iz++)
+        for (int n = 0; n < LIMIT_N; n++) {
+            double complex An[1][3][3], shn;
+            limit_site(L, k, limit_s[n], &P);
+            rotated_exact(&P, hyd, k, 1, z + iz, An, &shn);
+            accumulate(&A[iz][0][0], &An[0][0][0], 9, limit_w[n], n == 0);
+            if (sh) accumulate(sh + iz, &shn, 1, limit_w[n], n == 0);
+        }
+}
+
+void pv_layers_green_cases(const pv_layers_freq *L, int nhyd, const pv_hydraulic *hyd, double k, double z,
+                           double complex (*A)[3][3], double complex *sh, double complex (*Fr)[3])
+{
+    if (!at_own_wave(L, k)) {
+        cases_exact(L, nhyd, hyd, k, z, A, sh, Fr);
+        return;
+    }
+    pv_layers_freq P;
+    for (int n = 0; n < LIMIT_N; n++) {
+        double complex An[PV_HYD_COUNT][3][3], shn, Fn[PV_HYD_COUNT][3];
+        limit_site(L, k, limit_s[n], &P);
+        cases_exact(&P, nhyd, hyd, k, z, An, &shn, Fr ? Fn : NULL);
+        accumulate(&A[0][0][0], &An[0][0][0], 9 * (size_t)nhyd, limit_w[n], n == 0);
+        accumulate(sh, &shn, 1, limit_w[n], n == 0);
+        if (Fr) accumulate(&Fr[0][0], &Fn[0][0], 3 * (size_t)nhyd, limit_w[n], n == 0);
+    }
+}
+
+/* The layered site as a kind of ground (groundfreq.h). */
+static const pv_layers_freq *site_of(const pv_ground_freq *g) { return g->model; }
+
+static int ly_media(const pv_ground_freq *g) { return site_of(g)->nl + 1; }
+
+static const pv_medium *ly_medium(const pv_ground_freq *g, int i)
+{
+    const pv_layers_freq *L = site_of(g);
+    return i >= 0 && i <= L->nl ? &L->f[i] : NULL;
+}
+
+static void ly_cases(const pv_ground_freq *g, int nhyd, const pv_hydraulic *hyd, double k, double z,
+                     double complex (*A)[3][3], double complex *sh, double complex (*Fr)[3])
+{
+    pv_layers_green_cases(site_of(g), nhyd, hyd, k, z, A, sh, Fr);
+}
+
+static void ly_depths(const pv_ground_freq *g, pv_hydraulic hyd, double k, size_t nz, const double *z,
+                      double complex (*A)[3][3], double complex *sh)
+{
+    pv_layers_green_rotated(site_of(g), hyd, k, nz, z, A, sh);
+}
+
+/* The layered site has no derivatives: loud NaNs for order > 0. */
+static void ly_deriv(const pv_ground_freq *g, pv_hydraulic hyd, double k, double z, int order,
+                     double complex A[3][3], double complex *sh)
+{
+    pv_layers_green_rotated(site_of(g), hyd, k, 1, &z, (double complex(*)[3][3])A, sh);
+    if (order > 0) {
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) A[i][j] = NAN;
+        if (sh) *sh = NAN;
+    }
+}
+
+static const pv_ground_kind layered_kind = {"layered", ly_media, ly_medium, ly_cases, ly_depths, ly_deriv};

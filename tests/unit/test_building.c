@@ -32,11 +32,11 @@ static pv_soil elastic_soil(double nu, double delta)
 static int compliance(const pv_soil *s, const pv_site *site, double f, const pv_foundation *F, pv_hydraulic hyd,
                       double complex C[3])
 {
-    pv_hs_freq hf;
+    pv_ground_freq hf;
     pv_layers_freq lay;
     pv_err err = {0};
     double w = 2 * M_PI * f;
-    if (site ? pv_layers_freq_init(&lay, site, w, &hf, &err) : pv_hs_freq_init(&hf, s, w, &err))
+    if (site ? pv_layers_freq_init(&lay, site, w, &hf, &err) : pv_halfspace_init(&hf, s, w, &err))
         return -1;
     if (pv_foundation_compliance(&hf, hyd, F, 1e-8, C, &err)) {
         printf("# %s\n", err.msg);
