@@ -25,7 +25,7 @@ CFLAGS   ?= $(OPT) -g
 # The library's layers, lowest first (docs/ARCHITECTURE.md): each folder of
 # lib/ is one archive, and a folder includes only from the layers that
 # tests/layers.sh allows it (make check fails on a wrong-way include).
-LAYERS      := base frames ground track signal chain cli
+LAYERS      := base frames ground track signal chain cli study
 PV_CPPFLAGS := -D_XOPEN_SOURCE=700 $(LAYERS:%=-Ilib/%) $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PV_CFLAGS   := -std=c11 -Wall -Wextra
 # Libraries by need: only the tools that do linear algebra link OpenBLAS and

@@ -16,6 +16,7 @@ declare -A allowed=(
     [signal]="base frames signal"
     [chain]="base frames ground track signal chain"
     [cli]="base frames cli"
+    [study]="base study"
 )
 declare -A layer_of
 dup=""
