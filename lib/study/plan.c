@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "sample.h"
 #include "textfile.h"
@@ -98,8 +99,8 @@ static uint64_t fnv(uint64_t h, const void *data, size_t n)
 
 static uint64_t fnv_str(uint64_t h, const char *s) { return fnv(h, s, strlen(s) + 1); }
 
-/* Every absolute path in text that names a readable file: its contents (a
- * folder opens but does not read, and is skipped). */
+/* Every absolute path in text that names a regular file: its contents
+ * (folders, devices and pipes are not inputs: /dev/zero would never end). */
 static void hash_named_files(uint64_t *h, const char *text)
 {
     static const char *sep = " \t\n'\"=,;|()<>";
@@ -110,7 +111,8 @@ static void hash_named_files(uint64_t *h, const char *text)
             char path[4096], buf[65536];
             memcpy(path, t, n);
             path[n] = 0;
-            FILE *fp = fopen(path, "rb");
+            struct stat st;
+            FILE *fp = stat(path, &st) == 0 && S_ISREG(st.st_mode) ? fopen(path, "rb") : NULL;
             if (fp) {
                 uint64_t hf = fnv_str(*h, "<file>");
                 size_t got;

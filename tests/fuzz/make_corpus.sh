@@ -12,7 +12,7 @@ c=$top/tests/fuzz/corpus
 PATH=$top/bin:$PATH
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-mkdir -p "$c"/{frame,args,train,meta,select,set,site,timetable,roughness}
+mkdir -p "$c"/{frame,args,train,meta,select,set,site,timetable,roughness,study}
 
 # ---- frame: streams ----
 f=$c/frame
@@ -191,6 +191,20 @@ printf '1m 200\n' > "$g/bad_level"
 printf '0 3\n' > "$g/bad_wavelength"
 : > "$g/bad_empty"
 
-for h in frame args train meta select set site timetable roughness; do
+# ---- study: study files (docs/STUDIES.md) ----
+y=$c/study
+printf '# a sweep\naxis speed = 70:250:10km/h\nset LW = 240\nrun pvkernel speed=${speed} window=${LW/speed} > g.pv\nresult uz = pvstat g.pv\n' > "$y/ok_sweep"
+printf 'random vs = lognormal 150 20%%\nrandom d = normal 0.05 0.01 truncate 0.01 0.1\nrandom h = uniform 1 3\ncorrelate vs h = 0.5\nsamples 50 lhs seed=3\nrun pvkernel mu=${1800*vs^2} delta=${d} h=${h} > g.pv\nresult a b = echo 1 2\n' > "$y/ok_random"
+printf 'name zipped\naxis a = 1,2,3m\naxis t = ice3,x2000,paper5\ncombine zip\nthreads 2\nrun pvload train=${t} d=${a} $${HOME}\nresult r = echo 1\ndiscard g.pv\n' > "$y/ok_zip"
+printf 'axis v = 1,2\nrun x ${v}\nfoo\nresult r = echo 1\n' > "$y/bad_keyword"
+printf 'axis v = 1,2\nrun x ${v}\n' > "$y/bad_no_result"
+printf 'axis v = 1:5\nrun x ${v}\nresult r = echo 1\n' > "$y/bad_range"
+printf 'random a = normal 1 1\nrun x ${a}\nresult r = echo 1\n' > "$y/bad_no_samples"
+printf 'axis v = 1,2\naxis w = 3,4\nrun x ${v}\nresult r = echo 1\n' > "$y/bad_same_cases"
+printf 'axis v = 1,2\nrun x ${v} ${nope}\nresult r = echo 1\n' > "$y/bad_unknown_name"
+printf 'axis v = 1,2\nrun x ${v/0}\nresult r = echo 1\n' > "$y/bad_division_by_zero"
+: > "$y/bad_empty"
+
+for h in frame args train meta select set site timetable roughness study; do
     printf '%-7s %3d seeds\n' "$h" "$(find "$c/$h" -type f | wc -l)"
 done

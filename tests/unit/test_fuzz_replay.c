@@ -15,6 +15,7 @@
 #include "../fuzz/fuzz_set.c"
 #include "../fuzz/fuzz_roughness.c"
 #include "../fuzz/fuzz_site.c"
+#include "../fuzz/fuzz_study.c"
 #include "../fuzz/fuzz_timetable.c"
 #include "../fuzz/fuzz_train.c"
 #include "harness.h"
@@ -28,6 +29,7 @@ static const struct {
     {"frame", pv_fuzz_read}, {"args", pv_fuzz_args},     {"train", pv_fuzz_train},
     {"meta", pv_fuzz_meta},  {"select", pv_fuzz_select}, {"set", pv_fuzz_set},
     {"site", pv_fuzz_site}, {"timetable", pv_fuzz_timetable}, {"roughness", pv_fuzz_roughness},
+    {"study", pv_fuzz_study},
 };
 
 /* Runs every seed of one corpus directory; returns how many there were. */
