@@ -47,9 +47,6 @@ static int push(pv_value **v, size_t *n, size_t *cap, const char *text, double n
 {
     if (*n >= PV_STUDY_VALUES_MAX)
         return pv_fail(err, PV_ERR_USAGE, "more than %d values", PV_STUDY_VALUES_MAX);
-    for (size_t i = 0; i < *n; i++)
-        if (!strcmp((*v)[i].text, text))
-            return pv_fail(err, PV_ERR_USAGE, "the value %s is given twice", text);
     if (*n == *cap) {
         size_t c = *cap ? 2 * *cap : 16;
         pv_value *nv = realloc(*v, c * sizeof *nv);
@@ -162,6 +159,28 @@ static void free_values(pv_value *v, size_t n)
     free(v);
 }
 
+static int by_text(const void *a, const void *b)
+{
+    return strcmp(*(const char *const *)a, *(const char *const *)b);
+}
+
+/* Two equal values would be two cases computing the same thing. */
+static int check_distinct(const pv_value *v, size_t n, pv_err *err)
+{
+    const char **t = malloc((n + 1) * sizeof *t);
+    if (!t)
+        return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
+    for (size_t i = 0; i < n; i++)
+        t[i] = v[i].text;
+    qsort(t, n, sizeof *t, by_text);
+    int rc = 0;
+    for (size_t i = 1; i < n && !rc; i++)
+        if (!strcmp(t[i], t[i - 1]))
+            rc = pv_fail(err, PV_ERR_USAGE, "the value %s is given twice", t[i]);
+    free(t);
+    return rc;
+}
+
 int pv_axis_values_parse(const char *text, pv_value **out, size_t *n, pv_err *err)
 {
     size_t cap = 0;
@@ -169,7 +188,7 @@ int pv_axis_values_parse(const char *text, pv_value **out, size_t *n, pv_err *er
     *n = 0;
     if (!*text)
         return pv_fail(err, PV_ERR_USAGE, "an axis needs values");
-    if (parse_items(text, out, n, &cap, err)) {
+    if (parse_items(text, out, n, &cap, err) || check_distinct(*out, *n, err)) {
         free_values(*out, *n);
         *out = NULL;
         *n = 0;
@@ -204,6 +223,8 @@ int pv_axis_values_file(const char *path, const char *shown, pv_value **out, siz
     free(text);
     if (!rc && !*n)
         rc = pv_fail(err, PV_ERR_USAGE, "%s holds no values", shown);
+    if (!rc)
+        rc = check_distinct(*out, *n, err);
     if (rc) {
         free_values(*out, *n);
         *out = NULL;
