@@ -20,6 +20,8 @@
 
 static const pv_param params[] = {
     {"out", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL, "the study's folder (default: NAME.out beside the study file)"},
+    {"override", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL,
+     "NAME=VALUES[;NAME=VALUES]: new values of axes and set parameters (speed=170,200km/h), passed to every case"},
     {"engine", PV_P_CHOICE, "local", PV_U_NONE, 1, 0, "local|parallel|slurm",
      "run: local (make -j on this machine), parallel (GNU parallel --sshlogin), slurm (a job array)"},
     {"jobs", PV_P_INT, "0", PV_U_NONE, 0, 4096, NULL, "cases at once, local and per ssh login (0: cores / the study's threads)"},
@@ -114,7 +116,8 @@ static const char *open_session(session *S, int argc, char **argv)
     if (v == 5)
         pv_tool_fail(&tool, PV_ERR_USAGE, "'%s' is not a verb: plan, run, status, collect or exec", verb);
     find_self(S);
-    if (pv_study_read(path, &S->study, &err))
+    const char *over = pv_get_string(S->a, "override");
+    if (pv_study_read(path, &S->study, &err) || (over && pv_study_override(&S->study, over, "override=", &err)))
         pv_tool_die(&tool, &err);
     absolute(path, S->study_path, sizeof S->study_path);
     if (pv_plan_make(&S->study, &S->plan, &err))
@@ -228,7 +231,8 @@ static void do_run(session *S)
     pv_engine_opts o = {S->self, S->study_path, S->out, jobs_for(S), pv_get_string(S->a, "sshlogin"),
                         (size_t)pv_get_int(S->a, "throttle"), (size_t)pv_get_int(S->a, "chunk"),
                         pv_get_string(S->a, "mem"), pv_get_string(S->a, "time"), pv_get_string(S->a, "partition"),
-                        pv_get_string(S->a, "sbatch"), pv_get_bool(S->a, "submit"), collect, S->study.threads};
+                        pv_get_string(S->a, "sbatch"), pv_get_bool(S->a, "submit"), collect, S->study.threads,
+                        pv_get_string(S->a, "override")};
     if (!o.mem) o.mem = "";
     if (!o.time) o.time = "";
     if (!o.partition) o.partition = "";

@@ -1,5 +1,5 @@
 # A speed sweep and the critical speed: the paper5 train at several speeds
-# (one pvkernel run each), the largest displacement and velocity of the
+# (one pvkernel run each, the cases of sweep.study), the largest displacement and velocity of the
 # ground surface under the centre line versus the speed (pvstat
 # measure=sweep), and the speed of the largest displacement, the critical
 # speed, against the ground's shear and Rayleigh wave speeds. README.md says
@@ -16,7 +16,6 @@ SPEEDS ?= $(call pick,100 140 170 180 190 195 200 205 210 220 240 260 300,170 20
 LW ?= 240
 TRAIN ?= paper5
 PAD ?= 8
-.PRECIOUS: $(OUT)/ground-%.pv $(OUT)/coupled-%.pv $(OUT)/history-%.pv
 
 all: $(OUT)/sweep.png $(OUT)/crit.txt
 	@echo "Speed sweep$(if $(Q), (QUICK=1: low resolution)): train=$(TRAIN), speeds $(SPEEDS) km/h, $(OUT)/"
@@ -24,27 +23,27 @@ all: $(OUT)/sweep.png $(OUT)/crit.txt
 	@awk '!/^#/ && $$4 != "none" { printf "  %-9s |%s| %-12s at %6.1f km/h = %.3f V_s = %.3f c_R: %.4g %s%s\n", $$3, $$1, $$2, $$5, $$6, $$7, $$8, $$1 == "uz" ? "mm" : "mm/s", $$9 == "end" ? " (at the end of the sweep)" : "" }' $(OUT)/crit.txt
 	@echo "  picture: $(OUT)/sweep.png"
 
-kmh2ms = $(shell awk 'BEGIN { printf "%.12g", $(1) / 3.6 }')
-window = $(shell awk 'BEGIN { printf "%.12g", $(LW) / ($(1) / 3.6) }')
+comma := ,
+empty :=
+space := $(empty) $(empty)
+# the study's axes and parameters from make's variables (pvstudy override=)
+OVERRIDE = speed=$(subst $(space),$(comma),$(strip $(SPEEDS)))km/h;LW=$(LW);train=$(TRAIN);pad=$(PAD)$(if $(Q),;kernel=par=$(HERE)/kernel.par par=$(HERE)/quick.par)
 
-$(OUT)/ground-%.pv: $(HERE)/kernel.par $(if $(Q),$(HERE)/quick.par)
+# every speed a case of sweep.study, run on every core and kept in
+# $(OUT)/study/cases/ (a new speed is one new case; the others are not run again)
+$(OUT)/study/table.csv: $(HERE)/sweep.study $(HERE)/kernel.par $(HERE)/couple.par $(if $(Q),$(HERE)/quick.par) FORCE
 	@mkdir -p $(@D)
-	$(BIN)/pvkernel par=$(HERE)/kernel.par $(QPAR) speed=$*km/h window=$(call window,$*) threads=$(THREADS) > $@.tmp
-	mv $@.tmp $@
+	$(BIN)/pvstudy run $(HERE)/sweep.study out=$(OUT)/study override='$(OVERRIDE)' > $(OUT)/study/run.txt
+	$(BIN)/pvstudy collect $(HERE)/sweep.study out=$(OUT)/study override='$(OVERRIDE)' > /dev/null
+FORCE:
 
-$(OUT)/coupled-%.pv: $(OUT)/ground-%.pv $(HERE)/couple.par
-	$(BIN)/pvcouple par=$(HERE)/couple.par $< > $@.tmp
-	mv $@.tmp $@
-
-# warn=n: at the window's edges the slowly decaying displacement of the rail
-# reaches a few 1e-3 of its peak, which pvifft would report for every speed
-$(OUT)/history-%.pv: $(OUT)/coupled-%.pv
-	$(BIN)/pvload train=$(TRAIN) $< | $(BIN)/pvifft components=uz,vz pad=$(PAD) warn=n > $@.tmp
-	mv $@.tmp $@
-
-# the largest |u_z| and |v_z| at the ground surface under the centre line, one row per speed
-$(OUT)/sweep-%.txt: $(SPEEDS:%=$(OUT)/history-%.pv)
-	$(BIN)/pvstat measure=sweep sweep=speed component=$* receiver=y0:z0 format=text $^ > $@.tmp
+# the largest |u_z| and |v_z| at the ground surface under the centre line,
+# one row per speed (as pvstat measure=sweep prints them)
+$(OUT)/sweep-%.txt: $(OUT)/study/table.csv
+	awk -F, -v c=$* 'NR == 1 { for (j = 1; j <= NF; j++) col[$$j] = j; next } \
+	    { printf "%s %s %s\n", $$col["speed"], $$col[c "_permeable"], $$col[c "_impermeable"] }' $< | sort -g | \
+	    { printf '# pvstudy %s; units: m%s\n# speed[m/s] permeable[m%s] impermeable[m%s]\n' sweep.study \
+	        "$(if $(filter vz,$*),/s)" "$(if $(filter vz,$*),/s)" "$(if $(filter vz,$*),/s)"; cat; } > $@.tmp
 	mv $@.tmp $@
 
 $(OUT)/waves.txt: $(HERE)/kernel.par

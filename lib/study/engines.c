@@ -99,9 +99,11 @@ static char *quoted(const char *s, char *buf, size_t len)
 /* "'pvstudy' exec 'study' out='out'": the start of every case's command. */
 static void exec_prefix(const pv_engine_opts *o, char *buf, size_t len)
 {
-    char a[4200], b[4200], c[4200];
-    snprintf(buf, len, "%s exec %s out=%s", quoted(o->pvstudy, a, sizeof a), quoted(o->study, b, sizeof b),
-             quoted(o->out, c, sizeof c));
+    char a[4200], b[4200], c[4200], d[4200] = "";
+    if (o->override)
+        quoted(o->override, d, sizeof d);
+    snprintf(buf, len, "%s exec %s out=%s%s%s", quoted(o->pvstudy, a, sizeof a), quoted(o->study, b, sizeof b),
+             quoted(o->out, c, sizeof c), *d ? " override=" : "", d);
 }
 
 static void unset_make_env(void)
@@ -179,7 +181,8 @@ static int write_slurm_scripts(const pv_plan *p, const pv_engine_opts *o, const 
     char *c = cat(calloc(1, 1), "%s#SBATCH --output=%s/slurm/collect-%%j.out\n", head, o->out);
     c = cat(c, "# pvstudy: the study's tables once every array task has succeeded (afterok)\nexec %s collect %s",
             quoted(o->pvstudy, q1, sizeof q1), quoted(o->study, q2, sizeof q2));
-    c = cat(c, " out=%s %s\n", quoted(o->out, q3, sizeof q3), o->collect_args ? o->collect_args : "");
+    c = cat(c, " out=%s %s", quoted(o->out, q3, sizeof q3), o->collect_args ? o->collect_args : "");
+    c = cat(c, "%s%s\n", o->override ? " override=" : "", o->override ? quoted(o->override, q3, sizeof q3) : "");
     int rc = !a || !c ? pv_fail(err, PV_ERR_RUNTIME, "out of memory") : 0;
     if (!rc)
         rc = pv_write_file(array, a, err);

@@ -21,6 +21,7 @@ typedef struct {
     int submit;            /* Slurm: 0 writes the scripts and prints the sbatch commands */
     const char *collect_args; /* Slurm: words for the collect job's pvstudy collect */
     int threads;           /* threads one case uses: --cpus-per-task */
+    const char *override;  /* pvstudy override= of this run, passed to every exec and collect; NULL none */
 } pv_engine_opts;
 
 /* The pending (not complete) cases, one id a line, into out/pending.txt; count. */

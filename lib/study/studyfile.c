@@ -327,8 +327,9 @@ static int one_line(char *line, void *ctx, pv_err *err)
 static int finish_correlation(pv_study *s, const char *name, pv_err *err)
 {
     size_t nr = pv_study_nrandom(s);
-    if (!s->corr)
+    if (!s->corr || s->corr_ready)
         return 0;
+    s->corr_ready = 1;
     double *c = calloc(nr * nr, sizeof *c), *l = calloc(nr * nr, sizeof *l);
     if (!c || !l) {
         free(c);
@@ -485,4 +486,57 @@ const char *pv_study_measure(const pv_study *s, size_t k, char *buf, size_t len)
         k -= n;
     }
     return NULL;
+}
+
+/* One NAME=VALUES of an override. */
+static int override_one(pv_study *s, char *item, pv_err *err)
+{
+    char *eq = strchr(item, '=');
+    if (!eq)
+        return pv_fail(err, PV_ERR_USAGE, "'%.60s' is not NAME=VALUES", item);
+    *eq = 0;
+    char *name = trim(item), *val = trim(eq + 1);
+    int i = pv_study_find(s, name);
+    if (i < 0 || s->var[i].kind == PV_VAR_RANDOM)
+        return pv_fail(err, PV_ERR_USAGE, "'%s' is not an axis or set parameter of the study", name);
+    pv_var *v = &s->var[i];
+    pv_value *nv = NULL;
+    size_t n = 0;
+    if (v->kind == PV_VAR_AXIS) {
+        if (pv_axis_values_parse(val, &nv, &n, err))
+            return -1;
+    } else {
+        if (!*val || !(nv = calloc(1, sizeof *nv)) || !(nv->text = strdup(val))) {
+            free(nv);
+            return pv_fail(err, *val ? PV_ERR_RUNTIME : PV_ERR_USAGE, *val ? "out of memory" : "%s= needs a value", name);
+        }
+        nv->num = NAN;
+        n = 1;
+    }
+    for (size_t j = 0; j < v->nvalues; j++)
+        free(v->values[j].text);
+    free(v->values);
+    v->values = nv;
+    v->nvalues = n;
+    return 0;
+}
+
+int pv_study_override(pv_study *s, const char *text, const char *what, pv_err *err)
+{
+    char *copy = strdup(text), *save = NULL;
+    if (!copy)
+        return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
+    int rc = 0;
+    for (char *item = strtok_r(copy, ";", &save); item && !rc; item = strtok_r(NULL, ";", &save))
+        rc = override_one(s, item, err);
+    free(copy);
+    parse_ctx c = {s, 0, "", s->nsamples > 0, 0};
+    if (!rc)
+        rc = finish(s, &c, s->path, err);
+    if (rc) {
+        char msg[sizeof err->msg];
+        snprintf(msg, sizeof msg, "%s", err->msg);
+        pv_fail(err, PV_ERR_USAGE, "%s: %s", what, msg);
+    }
+    return rc;
 }

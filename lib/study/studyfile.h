@@ -51,6 +51,7 @@ typedef struct {
     pv_sampling sampling;
     unsigned long long seed;
     double *corr;             /* nrandom x nrandom correlation (row-major, random axes in order), or NULL */
+    int corr_ready;           /* corr is compacted and checked */
     int threads;              /* threads one case uses (the runner packs cores / threads cases) */
     pv_study_line run[PV_STUDY_LINES_MAX], result[PV_STUDY_LINES_MAX], file[PV_STUDY_LINES_MAX];
     size_t nrun, nresult, nfile;
@@ -62,6 +63,11 @@ int pv_study_read(const char *path, pv_study *s, pv_err *err);
 /* Parses text as a study whose folder is here (for tests and the fuzzer). */
 int pv_study_parse(const char *text, const char *name, const char *here, pv_study *s, pv_err *err);
 void pv_study_free(pv_study *s);
+
+/* Replaces axes' values and set parameters' values before planning:
+ * "NAME=VALUES[;NAME=VALUES...]" (pvstudy override=; what names it in
+ * messages). The study is checked again. */
+int pv_study_override(pv_study *s, const char *text, const char *what, pv_err *err);
 
 /* Index of the variable called name, or -1. */
 int pv_study_find(const pv_study *s, const char *name);
