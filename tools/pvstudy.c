@@ -34,7 +34,7 @@ static const pv_param params[] = {
     {"partition", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL, "engine=slurm: the partition (sbatch --partition)"},
     {"sbatch", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL, "engine=slurm: more sbatch words for the array job (e.g. '--account=x')"},
     {"submit", PV_P_BOOL, "y", PV_U_NONE, 1, 0, NULL, "engine=slurm: n writes the job scripts and prints the sbatch commands"},
-    {"case", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL, "exec: the case to run, its id or its number"},
+    {"case", PV_P_STRING, "", PV_U_NONE, 1, 0, NULL, "exec: the case to run: its id, its number, or NUMBER:ID (as the engines call it)"},
     {"partial", PV_P_BOOL, "n", PV_U_NONE, 1, 0, NULL, "collect: tables of the complete cases, the missing ones named, where it refuses"},
     {"p", PV_P_DOUBLE, "0.95", PV_U_NONE, 0.5, 0.999, NULL, "collect: the percentile reported with its interval"},
     {"k", PV_P_DOUBLE, "1.645", PV_U_NONE, 0, 10, NULL, "collect: mean + k sigma"},
@@ -48,7 +48,7 @@ static const pv_tool tool = {
     .synopsis = "pvstudy plan|run|status|collect|exec STUDY [key=value ...]",
     .details =
         "plan: the cases, one a line (number, id, state, axes). run: runs the cases that are not\n"
-        "complete, with engine=local|parallel|slurm; a case writes into OUT/cases/.tmp-ID-* and\n"
+        "complete, with engine=local|parallel|slurm; a case writes into OUT/cases/.tmp-ID/ and\n"
         "is renamed to OUT/cases/ID when its results are taken; a failed case moves to\n"
         "OUT/failed/ID with its log and the others go on. status: counts and the failed cases.\n"
         "collect: OUT/table.csv and OUT/table.pv (a stat frame); with random axes OUT/stats.csv and\n"
@@ -120,7 +120,9 @@ static const char *open_session(session *S, int argc, char **argv)
     if (pv_study_read(path, &S->study, &err) || (over && pv_study_override(&S->study, over, "override=", &err)))
         pv_tool_die(&tool, &err);
     absolute(path, S->study_path, sizeof S->study_path);
-    if (pv_plan_make(&S->study, &S->plan, &err))
+    const char *which = pv_get_string(S->a, "case");
+    int lazy = !strcmp(verb, "exec") && which && strchr(which, ':'); /* N:ID from an engine: one hash, not all */
+    if ((lazy ? pv_plan_make_lazy : pv_plan_make)(&S->study, &S->plan, &err))
         pv_tool_die(&tool, &err);
     const char *out = pv_get_string(S->a, "out");
     char def[4200];
@@ -181,8 +183,17 @@ static void do_exec(session *S)
     const char *which = pv_get_string(S->a, "case");
     if (!which)
         pv_tool_fail(&tool, PV_ERR_USAGE, "exec needs case=ID or case=NUMBER");
-    long c = pv_plan_find(&S->plan, which);
     char *end;
+    if (strchr(which, ':')) { /* N:ID, as the engines write it */
+        unsigned long long n = strtoull(which, &end, 10);
+        if (*end != ':' || end == which || n >= S->plan.ncases || pv_plan_case_hash(&S->plan, n, S->plan.id[n], &err))
+            pv_tool_fail(&tool, PV_ERR_USAGE, "case=%s: no case %llu in %s%s%s", which, n, S->study.path,
+                         err.msg[0] ? ": " : "", err.msg);
+        if (strcmp(end + 1, S->plan.id[n]))
+            pv_tool_fail(&tool, PV_ERR_USAGE, "case=%s: case %llu is now %s: the study or its input files changed "
+                         "since the run was planned (run it again)", which, n, S->plan.id[n]);
+    }
+    long c = strchr(which, ':') ? (long)strtoull(which, NULL, 10) : pv_plan_find(&S->plan, which);
     unsigned long long k = strtoull(which, &end, 10);
     if (c < 0 && strlen(which) != PV_CASE_ID_LEN && !*end && *which && k < S->plan.ncases)
         c = (long)k;

@@ -72,32 +72,33 @@ static int exists(const char *path)
     return stat(path, &st) == 0;
 }
 
-/* A temporary folder of this case left by a process of this host that is
- * gone (killed): removed, so that the case runs again. Others are left. */
+/* A case runs in cases/.tmp-ID/HOST-PID/. A folder there left by a process
+ * of this host that is gone (killed) is removed, so that the case runs
+ * again; others are left (another host's run may be alive). */
 static void remove_stale(const char *cases, const char *id)
 {
-    char host[256] = "";
+    char host[256] = "", dir[4300];
     gethostname(host, sizeof host - 1);
-    DIR *d = opendir(cases);
+    snprintf(dir, sizeof dir, "%s/.tmp-%s", cases, id);
+    DIR *d = opendir(dir);
     if (!d)
         return;
-    char prefix[64];
-    snprintf(prefix, sizeof prefix, ".tmp-%s-", id);
-    size_t pl = strlen(prefix), hl = strlen(host);
+    size_t hl = strlen(host);
     for (struct dirent *e; (e = readdir(d));) {
         const char *n = e->d_name;
-        if (strncmp(n, prefix, pl) || strncmp(n + pl, host, hl) || n[pl + hl] != '-')
+        if (strncmp(n, host, hl) || n[hl] != '-')
             continue;
-        long pid = strtol(n + pl + hl + 1, NULL, 10);
+        long pid = strtol(n + hl + 1, NULL, 10);
         if (pid > 0 && kill((pid_t)pid, 0) && errno == ESRCH) {
             char path[8192];
-            snprintf(path, sizeof path, "%s/%s", cases, n);
+            snprintf(path, sizeof path, "%s/%s", dir, n);
             pv_rm_rf(path);
         }
     }
     closedir(d);
 }
 
+/* The case's state: three stats, whatever the number of cases. */
 pv_case_state pv_case_state_of(const pv_plan *p, size_t c, const char *out)
 {
     char path[8192];
@@ -107,13 +108,11 @@ pv_case_state pv_case_state_of(const pv_plan *p, size_t c, const char *out)
     snprintf(path, sizeof path, "%s/failed/%s", out, p->id[c]);
     if (exists(path))
         return PV_CASE_FAILED;
-    snprintf(path, sizeof path, "%s/cases", out);
+    snprintf(path, sizeof path, "%s/cases/.tmp-%s", out, p->id[c]);
     DIR *d = opendir(path);
     pv_case_state st = PV_CASE_PENDING;
-    char prefix[64];
-    snprintf(prefix, sizeof prefix, ".tmp-%s-", p->id[c]);
     for (struct dirent *e; d && (e = readdir(d));)
-        if (!strncmp(e->d_name, prefix, strlen(prefix)))
+        if (e->d_name[0] != '.')
             st = PV_CASE_RUNNING;
     if (d)
         closedir(d);
@@ -301,7 +300,7 @@ static void keep_failure(const char *out, const char *id, const char *tmp, char 
 
 int pv_case_run(const pv_plan *p, size_t c, const char *out, const char *bindir, int *skipped, pv_err *err)
 {
-    char cases[4200], done[4300], tmp[4600], host[256] = "";
+    char cases[4200], done[4300], lock[4300], tmp[4600], host[256] = "";
     *skipped = 0;
     snprintf(cases, sizeof cases, "%s/cases", out);
     snprintf(done, sizeof done, "%s/%s", cases, p->id[c]);
@@ -313,9 +312,10 @@ int pv_case_run(const pv_plan *p, size_t c, const char *out, const char *bindir,
         return -1;
     remove_stale(cases, p->id[c]);
     gethostname(host, sizeof host - 1);
-    snprintf(tmp, sizeof tmp, "%s/.tmp-%s-%s-%ld", cases, p->id[c], host, (long)getpid());
+    snprintf(lock, sizeof lock, "%s/.tmp-%s", cases, p->id[c]);
+    snprintf(tmp, sizeof tmp, "%s/%s-%ld", lock, host, (long)getpid());
     pv_rm_rf(tmp);
-    if (mkdir(tmp, 0777))
+    if ((mkdir(lock, 0777) && errno != EEXIST) || mkdir(tmp, 0777))
         return pv_fail(err, PV_ERR_RUNTIME, "cannot make folder %s: %s", tmp, strerror(errno));
     int st = 0;
     pv_err why = {0, ""};
@@ -330,11 +330,13 @@ int pv_case_run(const pv_plan *p, size_t c, const char *out, const char *bindir,
     if (rc) {
         char where[8300];
         keep_failure(out, p->id[c], tmp, where, sizeof where);
+        rmdir(lock);
         return pv_fail(err, PV_ERR_RUNTIME, "case %s (number %zu) failed: %s; its log: %s/log", p->id[c], c,
                        why.msg, where);
     }
-    if (rename(tmp, done)) {
-        int e = errno;
+    int renamed = rename(tmp, done), e = errno;
+    rmdir(lock); /* when no other run of the case is in it */
+    if (renamed) {
         pv_rm_rf(tmp);
         if (pv_case_state_of(p, c, out) == PV_CASE_COMPLETE) { /* another run finished it first */
             *skipped = 1;

@@ -1,5 +1,5 @@
 /* Running one case of a planned study (docs/STUDIES.md, "Failure and
- * rerun"): in OUT/cases/.tmp-ID-HOST-PID, renamed to OUT/cases/ID once its
+ * rerun"): in OUT/cases/.tmp-ID/HOST-PID, renamed to OUT/cases/ID once its
  * results are taken; a failed case moves to OUT/failed/ID with its log.
  * Every engine runs cases through this, so they all compute the same bytes. */
 #ifndef PV_CASERUN_H

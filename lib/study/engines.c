@@ -67,7 +67,9 @@ int pv_engine_pending(const pv_plan *p, const char *out, size_t *n, pv_err *err)
     *n = 0;
     for (size_t c = 0; c < p->ncases; c++)
         if (pv_case_state_of(p, c, out) != PV_CASE_COMPLETE) {
-            list = cat(list, "%s%s\n", p->id[c], "");
+            char num[32];
+            snprintf(num, sizeof num, "%zu:", c);
+            list = cat(list, "%s%s\n", num, p->id[c]);
             ++*n;
         }
     if (!list)
@@ -127,7 +129,10 @@ int pv_engine_local(const pv_plan *p, const pv_engine_opts *o, int *status, pv_e
     for (size_t c = 0; c < p->ncases; c++)
         if (pv_case_state_of(p, c, o->out) != PV_CASE_COMPLETE) {
             mk = cat(mk, "c-%s:\n\t@%s", p->id[c], prefix);
-            mk = cat(mk, " case=%s\n.PHONY: c-%s\n", p->id[c], p->id[c]);
+            char num[32];
+            snprintf(num, sizeof num, "%zu", c);
+            mk = cat(mk, " case=%s:", num, "");
+            mk = cat(mk, "%s\n.PHONY: c-%s\n", p->id[c], p->id[c]);
         }
     if (!mk)
         return pv_fail(err, PV_ERR_RUNTIME, "out of memory");

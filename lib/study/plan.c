@@ -212,7 +212,7 @@ static int read_templates(pv_plan *p, pv_err *err)
     return 0;
 }
 
-int pv_plan_make(const pv_study *s, pv_plan *p, pv_err *err)
+static int plan_make(const pv_study *s, pv_plan *p, int lazy, pv_err *err)
 {
     memset(p, 0, sizeof *p);
     p->s = s;
@@ -228,14 +228,17 @@ int pv_plan_make(const pv_study *s, pv_plan *p, pv_err *err)
         rc = read_templates(p, err);
     if (!rc && s->nsamples)
         rc = draw_samples(p, err);
-    for (size_t c = 0; c < p->ncases && !rc; c++)
+    for (size_t c = 0; c < p->ncases && !rc && !lazy; c++)
         rc = pv_plan_case_hash(p, c, p->id[c], err);
-    if (!rc)
+    if (!rc && !lazy)
         rc = check_distinct(p, err);
     if (rc)
         pv_plan_free(p);
     return rc;
 }
+
+int pv_plan_make(const pv_study *s, pv_plan *p, pv_err *err) { return plan_make(s, p, 0, err); }
+int pv_plan_make_lazy(const pv_study *s, pv_plan *p, pv_err *err) { return plan_make(s, p, 1, err); }
 
 void pv_plan_free(pv_plan *p)
 {

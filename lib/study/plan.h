@@ -25,6 +25,9 @@ typedef struct {
 } pv_plan;
 
 int pv_plan_make(const pv_study *s, pv_plan *p, pv_err *err);
+/* The same without the ids (empty) and their distinctness: for running one
+ * case of a large study, whose id pv_plan_case_hash gives. */
+int pv_plan_make_lazy(const pv_study *s, pv_plan *p, pv_err *err);
 void pv_plan_free(pv_plan *p);
 
 /* The text and number (NAN for text) of variable v (an axis or random axis)

@@ -495,7 +495,15 @@ static int override_one(pv_study *s, char *item, pv_err *err)
     if (!eq)
         return pv_fail(err, PV_ERR_USAGE, "'%.60s' is not NAME=VALUES", item);
     *eq = 0;
-    char *name = trim(item), *val = trim(eq + 1);
+    char *name = trim(item), *val = trim(eq + 1), *end;
+    if (!strcmp(name, "samples")) { /* the sample count of the random axes */
+        long long n = strtoll(val, &end, 10);
+        if (!s->nsamples || *end || !*val || n < 1 || n > PV_STUDY_SAMPLES_MAX)
+            return pv_fail(err, PV_ERR_USAGE, s->nsamples ? "samples=%s is not a count in 1..%d"
+                           : "samples=%s: the study has no random axes", val, PV_STUDY_SAMPLES_MAX);
+        s->nsamples = (size_t)n;
+        return 0;
+    }
     int i = pv_study_find(s, name);
     if (i < 0 || s->var[i].kind == PV_VAR_RANDOM)
         return pv_fail(err, PV_ERR_USAGE, "'%s' is not an axis or set parameter of the study", name);

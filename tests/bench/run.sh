@@ -16,3 +16,7 @@ if [ -x tests/bench/accuracy.sh ]; then
     echo "== accuracy"
     tests/bench/accuracy.sh
 fi
+if [ -x tests/bench/study.sh ]; then
+    echo "== study"
+    tests/bench/study.sh
+fi
