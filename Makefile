@@ -76,7 +76,7 @@ BENCHES   := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 VERSION_H := $(B)/pv_version.h
 VERSION_OBJ := $(patsubst %.c,$(B)/%.o,$(shell grep -l PV_VERSION /dev/null $(LIB_SRC) $(TOOL_SRC) $(TEST_SRC) $(BENCH_SRC) 2>/dev/null))
 
-.PHONY: all tools tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness examples examples-quick fuzz install clean version FORCE
+.PHONY: all tools tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness uncertainty examples examples-quick fuzz install clean version FORCE
 .DELETE_ON_ERROR:
 
 # bin/ holds copies of the release tools; install -C -m 755 copies only what
@@ -170,6 +170,10 @@ ledsgard: all
 # an assessment over a timetable (examples/assessment; SITES= presets or site files)
 assess: all
 	@$(MAKE) --no-print-directory -C examples/assessment
+
+# a Monte Carlo of an uncertain layered site with pvstudy (examples/uncertainty; SAMPLES=)
+uncertainty: all
+	@$(MAKE) --no-print-directory -C examples/uncertainty
 
 # ground vibration from rail roughness (examples/roughness; SITES=, SPEEDS=)
 roughness: all

@@ -22,7 +22,6 @@ int pv_spawn(char *const argv[], char *capture, size_t len, pv_err *err)
         if (capture && (dup2(fd[1], 1) < 0 || close(fd[0]) || close(fd[1])))
             _exit(126);
         execvp(argv[0], argv);
-        fprintf(stderr, "pvstudy: cannot run %s: %s\n", argv[0], strerror(errno));
         _exit(127);
     }
     size_t n = 0;

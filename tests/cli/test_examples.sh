@@ -11,7 +11,7 @@ suite=examples
 set -o pipefail
 bin=${PV_BIN:-$(dirname "$(command -v pvkernel)")}
 
-STUDIES="fig5 speed-sweep harmonic-doppler pore-pressure-depth custom-train custom-soil layered-site ledsgard assessment roughness"
+STUDIES="fig5 speed-sweep harmonic-doppler pore-pressure-depth custom-train custom-soil layered-site ledsgard assessment roughness uncertainty"
 
 # run_study NAME: runs examples/NAME with QUICK=1 into $T/NAME, its output in
 # $T/NAME.log, make's status in $T/NAME.rc
@@ -195,3 +195,16 @@ kb() { awk -v r="$2" '$1 == "vz" && $2 == r { s += $7; n++ } END { if (n == 4) p
 check roughness/passage-kbf-8m between "$(kb "$d" y8:z0)" 0.3 1.5
 k8=$(kb "$d" y8:z0) k16=$(kb "$d" y16:z0) k64=$(kb "$d" y64:z0)
 check roughness/passage-kbf-decays sh -c "[ -n '$k64' ] && awk -v a='$k8' -v b='$k16' -v c='$k64' 'BEGIN { exit !(a > b && b > c && c > 0) }'"
+
+# ---- uncertainty: the Monte Carlo of a layered site (quick: 16 samples;
+# VdB at 16 m p95 73.4 [65.0, 76.5], KB_Fmax p95 0.042)
+study uncertainty
+d=$T/uncertainty/study
+check uncertainty/picture png "$T/uncertainty/uncertainty.png"
+check uncertainty/convergence-picture png "$d/plot-VdB.png"
+st() { awk -F, -v m="$1" -v col="$2" 'NR == 1 { for (j = 1; j <= NF; j++) c[$j] = j; next } $1 == m { print $c[col] }' "$d/stats.csv"; }
+check uncertainty/samples test "$(st VdB n)" = 16 -a "$(wc -l < "$d/table.csv")" = 17
+check uncertainty/vdb-p95 between "$(st VdB p95)" 65 80
+check uncertainty/kbf-p95 between "$(st KB_Fmax p95)" 0.02 0.07
+check uncertainty/p95-inside-its-interval sh -c "awk -v l=$(st VdB p95_lo) -v p=$(st VdB p95) -v h=$(st VdB p95_hi) 'BEGIN { exit !(l <= p && p <= h && l < h) }'"
+check uncertainty/convergence-rows test "$(grep -c '^VdB,' "$d/convergence.csv")" = 2
