@@ -120,7 +120,7 @@ int pv_engine_local(const pv_plan *p, const pv_engine_opts *o, int *status, pv_e
     exec_prefix(o, prefix, sizeof prefix);
     if (strchr(prefix, '$'))
         return pv_fail(err, PV_ERR_USAGE, "a '$' in the study's or pvstudy's path: make would expand it");
-    char *mk = cat(calloc(1, 1), "# pvstudy run: the pending cases of %s, one target each (make -k -j)\nall:", o->study, "");
+    char *mk = cat(calloc(1, 1), "# pvstudy run: the pending cases of %s, one target each (make -j)\nall:", o->study, "");
     for (size_t c = 0; c < p->ncases; c++)
         if (pv_case_state_of(p, c, o->out) != PV_CASE_COMPLETE)
             mk = cat(mk, " c-%s%s", p->id[c], "");
@@ -131,7 +131,7 @@ int pv_engine_local(const pv_plan *p, const pv_engine_opts *o, int *status, pv_e
             char num[32];
             snprintf(num, sizeof num, "%zu", c);
             mk = cat(mk, " case=%s:", num, "");
-            mk = cat(mk, "%s\n.PHONY: c-%s\n", p->id[c], p->id[c]);
+            mk = cat(mk, "%s || true\n.PHONY: c-%s\n", p->id[c], p->id[c]); /* the case says why; the others go on */
         }
     if (!mk)
         return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
@@ -141,7 +141,7 @@ int pv_engine_local(const pv_plan *p, const pv_engine_opts *o, int *status, pv_e
     if (rc)
         return -1;
     snprintf(jobs, sizeof jobs, "-j%zu", o->jobs);
-    char *argv[] = {"make", "--no-print-directory", "-s", "-k", jobs, "-f", path, NULL};
+    char *argv[] = {"make", "--no-print-directory", "-s", jobs, "-f", path, NULL};
     unset_make_env();
     return (*status = pv_spawn(argv, NULL, 0, err)) < 0 ? -1 : 0;
 }
