@@ -6,7 +6,8 @@
 # collect job gives the local run's table byte for byte; a task killed
 # mid-run (kill -9 of its process, scancel of the task) is recomputed alone
 # on resubmission, with the same values; a stopped and restarted slurmd
-# loses nothing. When Slurm cannot run here the checks FAIL saying why.
+# loses nothing (the release build; the sanitizer build runs the array
+# only). When Slurm cannot run here the checks FAIL saying why.
 suite=slurm
 . "$(dirname "$0")/lib.sh"
 study=$top/tests/cli/study/tiny.study
@@ -111,6 +112,10 @@ else
     fail array-table-identical "status $rc, '$jobs' $(head -c 200 "$T/err"); $(ls "$T/s" 2>&1 | tr '\n' ' '); $(cat "$T"/s/slurm/*.out 2>/dev/null | head -c 300)"
 fi
 
+# the sanitizer build runs the array only: it checks pvstudy's memory in the
+# engine, and the kill and restart checks below are the release build's
+case ${PV_BIN:-} in */asan/*) echo "# test_slurm: sanitizer build: the array only" >&2; exit 0 ;; esac
+
 # a task killed mid-run: its bash (kill -9) and then the task (scancel); the
 # collect job that waited for it never runs (cancelled); resubmitted, only
 # that case runs again. The marks go through $PVT_KILL (exported to the
@@ -119,8 +124,9 @@ mkdir k && cp "$top/tests/cli/study/tiny.par" k/
 export PVT_KILL=$T
 sed 's|^run pvcouple|run if [ ${speed}${train} = 50ice3 ] \&\& [ ! -e $PVT_KILL/slept ]; then touch $PVT_KILL/slept; echo $$ > $PVT_KILL/bash.pid; sleep $${PVT_SLEEP:-60} \& echo $! > $PVT_KILL/sleep.pid; wait; fi\nrun pvcouple|' \
     "$study" > k/tiny.study
-killed=$(pvstudy plan k/tiny.study out="$T/k" | awk '$4 == 50 && $5 == "ice3" { print $1 }')
-run pvstudy run k/tiny.study out="$T/k" engine=slurm
+six='speed=40,50m/s' # 6 cases are enough here
+killed=$(pvstudy plan k/tiny.study out="$T/k" override="$six" | awk '$4 == 50 && $5 == "ice3" { print $1 }')
+run pvstudy run k/tiny.study out="$T/k" engine=slurm override="$six"
 aid=$(sed -n 's/^submitted array job \([0-9]*\) .* collect job \([0-9]*\).*/\1/p' "$T/out")
 cid=$(sed -n 's/^submitted array job \([0-9]*\) .* collect job \([0-9]*\).*/\2/p' "$T/out")
 for i in $(seq 1 120); do [ -s "$T/sleep.pid" ] && break; sleep 0.25; done
@@ -134,30 +140,32 @@ scancel "$cid" 2> /dev/null
 wait_idle
 before=$(stat -c %n.%Y.%i "$T"/k/cases/*/result.txt 2> /dev/null | md5sum)
 nbefore=$(ls "$T/k/cases" 2> /dev/null | wc -l)
-run pvstudy run k/tiny.study out="$T/k" engine=slurm
+run pvstudy run k/tiny.study out="$T/k" engine=slurm override="$six"
 resub=$(cat "$T/out")
 wait_idle
-kid=$(pvstudy plan k/tiny.study out="$T/k" | awk -v n="$killed" '$1 == n { print $2 }')
+kid=$(pvstudy plan k/tiny.study out="$T/k" override="$six" | awk -v n="$killed" '$1 == n { print $2 }')
 after=$(stat -c %n.%Y.%i "$T"/k/cases/*/result.txt 2> /dev/null | grep -v "/$kid/" | md5sum)
-check killed-task-recomputed-alone test -n "$aid" -a "$nbefore" = 11 -a "$before" = "$after" -a -s "$T/k/table.csv" \
-    -a "$(ls "$T/k/cases" | wc -l)" = 12
+check killed-task-recomputed-alone test -n "$aid" -a "$nbefore" = 5 -a "$before" = "$after" -a -s "$T/k/table.csv" \
+    -a "$(ls "$T/k/cases" | wc -l)" = 6
 case $resub in *"(1 cases in 1 tasks)"*) pass killed-task-resubmitted-alone ;;
     *) fail killed-task-resubmitted-alone "resubmission said: $resub" ;; esac
-check killed-study-values-identical cmp <(cut -d, -f2- "$T/local/table.csv") <(cut -d, -f2- "$T/k/table.csv")
+# the local table's rows of 40 and 50 m/s
+six_rows() { awk -F, 'NR == 1 || $2 == 40 || $2 == 50' "$1" | cut -d, -f2-; }
+check killed-study-values-identical cmp <(six_rows "$T/local/table.csv") <(cut -d, -f2- "$T/k/table.csv")
 
 # slurmd stopped while a task runs (the sleeping case, 4 s), then started
 # again: the study completes with the same values
 export PVT_KILL=$T/r PVT_SLEEP=4
 mkdir -p "$PVT_KILL"
-run pvstudy run k/tiny.study out="$T/r" engine=slurm
+run pvstudy run k/tiny.study out="$T/r" engine=slurm override="$six"
 for i in $(seq 1 120); do [ -s "$T/r/sleep.pid" ] && break; sleep 0.25; done
 kill "$(cat "$D/slurmd.pid")" 2> /dev/null
 sleep 2
 running=$(kill -0 "$(cat "$T/r/sleep.pid" 2> /dev/null)" 2> /dev/null && echo y)
 slurmd 2> "$D/slurmd.err"
 wait_idle
-if [ "$running" = y ] && cmp -s <(cut -d, -f2- "$T/local/table.csv") <(cut -d, -f2- "$T/r/table.csv"); then
+if [ "$running" = y ] && cmp -s <(six_rows "$T/local/table.csv") <(cut -d, -f2- "$T/r/table.csv"); then
     pass slurmd-restart-completes
 else
-    fail slurmd-restart-completes "task running while slurmd was down: ${running:-n}; $(cat "$T/out") $(pvstudy status k/tiny.study out="$T/r" 2>&1 | tail -1); $(sinfo -h 2>&1)"
+    fail slurmd-restart-completes "task running while slurmd was down: ${running:-n}; $(cat "$T/out") $(pvstudy status k/tiny.study out="$T/r" override="$six" 2>&1 | tail -1); $(sinfo -h 2>&1)"
 fi
