@@ -90,3 +90,13 @@ pvstudy collect k/tiny.study out="$T/k" > /dev/null 2>&1
 check killed-case-left-stale test "$stale" = 1
 check killed-case-recomputed-alone test "$rc" = 0 -a "$(ls "$T/k/cases" | wc -l)" = 12 -a "$before" = "$after" -a -n "$killed"
 check killed-study-values-identical cmp <(cut -d, -f2- "$T/a/table.csv") <(cut -d, -f2- "$T/k/table.csv")
+
+# every parameter of pvstudy -h is in docs/STUDIES.md
+missing=""
+for p in $(pvstudy -h | awk '/^parameters/ { on = 1; getline; next } on && /^  [a-z]/ { print $1 } on && /^$/ { on = 0 }'); do
+    grep -qF -- "\`$p=\`" "$top/docs/STUDIES.md" || missing="$missing $p"
+done
+check params-documented test -z "$missing" -a "$(pvstudy -h | grep -c '^  [a-z]')" -gt 15
+refuse bad-verb 2 "'frob' is not a verb" pvstudy frob "$study"
+printf 'axis v = 1,2\nrun x ${v}\nrandom\nresult r = echo 1\n' > bad.study
+refuse bad-study-file-line 2 "bad.study:3: random needs 'NAME = ...'" pvstudy plan bad.study
