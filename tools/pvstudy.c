@@ -348,6 +348,10 @@ static void do_collect(session *S)
     snprintf(path, sizeof path, "%s/table.pv", S->out);
     write_frame(S, &r, path);
     printf("%s\n", path);
+    snprintf(path, sizeof path, "%s/extremes.csv", S->out);
+    if (pv_results_extremes(&S->plan, &r, path, &err))
+        pv_tool_die(&tool, &err);
+    printf("%s\n", path);
     double p = pv_get_double(S->a, "p");
     if (S->study.nsamples) {
         snprintf(path, sizeof path, "%s/stats.csv", S->out);

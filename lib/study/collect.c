@@ -127,3 +127,28 @@ int pv_results_table(const pv_plan *p, const pv_results *r, const char *path, pv
     }
     return close_checked(fp, path, err);
 }
+
+int pv_results_extremes(const pv_plan *p, const pv_results *r, const char *path, pv_err *err)
+{
+    FILE *fp = fopen(path, "w");
+    if (!fp)
+        return pv_fail(err, PV_ERR_RUNTIME, "cannot write %s: %s", path, strerror(errno));
+    fprintf(fp, "measure,min,min_case,min_number,max,max_case,max_number\n");
+    for (size_t m = 0; m < r->nmeasures; m++) {
+        size_t lo = p->ncases, hi = p->ncases;
+        for (size_t c = 0; c < p->ncases; c++) {
+            if (!r->present[c])
+                continue;
+            double x = r->value[c * r->nmeasures + m];
+            if (lo == p->ncases || x < r->value[lo * r->nmeasures + m])
+                lo = c;
+            if (hi == p->ncases || x > r->value[hi * r->nmeasures + m])
+                hi = c;
+        }
+        char name[PV_STUDY_NAME_MAX];
+        if (lo < p->ncases)
+            fprintf(fp, "%s,%s,%s,%zu,%s,%s,%zu\n", pv_study_measure(p->s, m, name, sizeof name),
+                    r->text[lo * r->nmeasures + m], p->id[lo], lo, r->text[hi * r->nmeasures + m], p->id[hi], hi);
+    }
+    return close_checked(fp, path, err);
+}

@@ -23,6 +23,9 @@ void pv_results_free(pv_results *r);
 
 /* case, the axes (and sample, the random axes), the measures: one row per present case. */
 int pv_results_table(const pv_plan *p, const pv_results *r, const char *path, pv_err *err);
+/* Per measure its smallest and largest value and their cases (the worst
+ * case of a study whose measures grow with the nuisance: levels, KB, VdB). */
+int pv_results_extremes(const pv_plan *p, const pv_results *r, const char *path, pv_err *err);
 /* stats.csv and convergence.csv of a random study (pth percentile, mean + k sd). */
 int pv_results_stats(const pv_plan *p, const pv_results *r, double pth, double k, const char *stats_path,
                      const char *conv_path, pv_err *err);

@@ -100,3 +100,7 @@ check params-documented test -z "$missing" -a "$(pvstudy -h | grep -c '^  [a-z]'
 refuse bad-verb 2 "'frob' is not a verb" pvstudy frob "$study"
 printf 'axis v = 1,2\nrun x ${v}\nrandom\nresult r = echo 1\n' > bad.study
 refuse bad-study-file-line 2 "bad.study:3: random needs 'NAME = ...'" pvstudy plan bad.study
+
+# the worst case: extremes.csv names the largest value of the table and its case
+wmax=$(awk -F, 'NR > 1 && ($4 > m || NR == 2) { m = $4; id = $1 } END { print id, m }' "$T/a/table.csv")
+check extremes-worst-case test "$(awk -F, '$1 == "uz_perm" { print $6, $5 }' "$T/a/extremes.csv")" = "$wmax"
