@@ -51,8 +51,8 @@ int pv_mkdir_p(const char *path, pv_err *err)
 
 int pv_write_file(const char *path, const char *text, pv_err *err)
 {
-    char tmp[4200];
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    char tmp[4200]; /* this process's own: two runs of one study never write one temporary */
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
     FILE *fp = fopen(tmp, "w");
     if (!fp)
         return pv_fail(err, PV_ERR_RUNTIME, "cannot write %s: %s", tmp, strerror(errno));
@@ -335,9 +335,10 @@ int pv_case_run(const pv_plan *p, size_t c, const char *out, const char *bindir,
                        why.msg, where);
     }
     int renamed = rename(tmp, done), e = errno;
+    if (renamed)
+        pv_rm_rf(tmp);
     rmdir(lock); /* when no other run of the case is in it */
     if (renamed) {
-        pv_rm_rf(tmp);
         if (pv_case_state_of(p, c, out) == PV_CASE_COMPLETE) { /* another run finished it first */
             *skipped = 1;
             return 0;
