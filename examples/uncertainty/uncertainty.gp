@@ -14,12 +14,15 @@ set key top right opaque box
 do for [m in "KB_Fmax VdB"] {
     c = colof(m)
     n = stat(m, "n")
-    lo = stat(m, "p5") ; hi = stat(m, "p95")
-    w = (stat(m, "mean+1.645sd") - lo) / 12.0
-    w = w > 0 ? w : 1
+    # the range: 0 (KB) or p5 - 6 dB (VdB) to twice the p95 (KB) or p95 + 12 dB; the tail beyond is counted
+    xmin = m eq "KB_Fmax" ? 0 : stat(m, "p5") - 6
+    xmax = m eq "KB_Fmax" ? 2 * stat(m, "p95") : stat(m, "p95") + 12
+    w = (xmax - xmin) / 30.0
+    beyond = int(system("awk -F, -v c=".c." -v x=".sprintf("%.10g", xmax)." 'NR > 1 && $c > x { n++ } END { print n + 0 }' ".dir."/table.csv"))
+    set xrange [xmin:xmax]
     set boxwidth w absolute
     unset key
-    set title sprintf("(%s) %s: %d samples", m eq "KB_Fmax" ? "a" : "b", m, n)
+    set title sprintf("(%s) %s: %d samples (%d beyond the right edge)", m eq "KB_Fmax" ? "a" : "b", m, n, beyond)
     set xlabel m eq "KB_Fmax" ? "KB_Fmax [1]" : "VdB [dB re 2.54e-8 m/s]"
     set ylabel "samples"
     set yrange [0:*]
@@ -34,6 +37,7 @@ do for [m in "KB_Fmax VdB"] {
     unset label
 }
 set yrange [*:*]
+set xrange [*:*]
 set key top right opaque box
 set logscale x
 do for [m in "KB_Fmax VdB"] {
