@@ -99,28 +99,58 @@ static uint64_t fnv(uint64_t h, const void *data, size_t n)
 
 static uint64_t fnv_str(uint64_t h, const char *s) { return fnv(h, s, strlen(s) + 1); }
 
+struct pv_file_hash {
+    char *path;
+    uint64_t hash;
+    int ok; /* a regular file that read to its end */
+};
+
+/* The content hash of the regular file at path (ok 0: not one), read once
+ * per plan however many cases name it: a large input named by 10^4 cases
+ * is read once. */
+static const struct pv_file_hash *file_hash(pv_plan *p, const char *path)
+{
+    for (size_t i = 0; i < p->nfiles; i++)
+        if (!strcmp(p->files[i].path, path))
+            return &p->files[i];
+    struct pv_file_hash *nf = realloc(p->files, (p->nfiles + 1) * sizeof *nf);
+    if (!nf)
+        return NULL;
+    p->files = nf;
+    struct pv_file_hash *f = &p->files[p->nfiles];
+    *f = (struct pv_file_hash){strdup(path), 0xcbf29ce484222325ULL, 0};
+    if (!f->path)
+        return NULL;
+    p->nfiles++;
+    struct stat st;
+    FILE *fp = stat(path, &st) == 0 && S_ISREG(st.st_mode) ? fopen(path, "rb") : NULL;
+    if (fp) {
+        char buf[65536];
+        size_t got;
+        while ((got = fread(buf, 1, sizeof buf, fp)) > 0)
+            f->hash = fnv(f->hash, buf, got);
+        f->ok = !ferror(fp);
+        fclose(fp);
+    }
+    return f;
+}
+
 /* Every absolute path in text that names a regular file: its contents
  * (folders, devices and pipes are not inputs: /dev/zero would never end). */
-static void hash_named_files(uint64_t *h, const char *text)
+static void hash_named_files(pv_plan *p, uint64_t *h, const char *text)
 {
     static const char *sep = " \t\n'\"=,;|()<>";
     for (const char *t = text; *t;) {
         t += strspn(t, sep);
         size_t n = strcspn(t, sep);
         if (n && t[0] == '/' && n < 4096) {
-            char path[4096], buf[65536];
+            char path[4096];
             memcpy(path, t, n);
             path[n] = 0;
-            struct stat st;
-            FILE *fp = stat(path, &st) == 0 && S_ISREG(st.st_mode) ? fopen(path, "rb") : NULL;
-            if (fp) {
-                uint64_t hf = fnv_str(*h, "<file>");
-                size_t got;
-                while ((got = fread(buf, 1, sizeof buf, fp)) > 0)
-                    hf = fnv(hf, buf, got);
-                if (!ferror(fp))
-                    *h = hf;
-                fclose(fp);
+            const struct pv_file_hash *f = file_hash(p, path);
+            if (f && f->ok) {
+                *h = fnv_str(*h, "<file>");
+                *h = fnv(*h, &f->hash, sizeof f->hash);
             }
         }
         t += n;
@@ -129,7 +159,7 @@ static void hash_named_files(uint64_t *h, const char *text)
 
 /* Hashes one text of the case: as substituted with ${here} symbolic (so the
  * study's place on disk does not change the case), and the files it names. */
-static int hash_text(const pv_plan *p, size_t c, uint64_t *h, const char *tag, const pv_study_line *l,
+static int hash_text(pv_plan *p, size_t c, uint64_t *h, const char *tag, const pv_study_line *l,
                      const char *text, pv_err *err)
 {
     char *sym = NULL, *real = NULL;
@@ -140,13 +170,13 @@ static int hash_text(const pv_plan *p, size_t c, uint64_t *h, const char *tag, c
         return pv_fail(err, err->cls, "%s:%d: %s", p->s->path, l->line, msg);
     }
     *h = fnv_str(fnv_str(*h, tag), sym);
-    hash_named_files(h, real);
+    hash_named_files(p, h, real);
     free(sym);
     free(real);
     return 0;
 }
 
-int pv_plan_case_hash(const pv_plan *p, size_t c, char id[PV_CASE_ID_LEN + 1], pv_err *err)
+int pv_plan_case_hash(pv_plan *p, size_t c, char id[PV_CASE_ID_LEN + 1], pv_err *err)
 {
     const pv_study *s = p->s;
     uint64_t h = fnv_str(0xcbf29ce484222325ULL, "porovib study case 1");
@@ -248,6 +278,9 @@ void pv_plan_free(pv_plan *p)
     free(p->tmpl);
     free(p->rand);
     free(p->id);
+    for (size_t i = 0; i < p->nfiles; i++)
+        free(p->files[i].path);
+    free(p->files);
     memset(p, 0, sizeof *p);
 }
 

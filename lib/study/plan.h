@@ -22,6 +22,8 @@ typedef struct {
     double *rand;         /* nsamples x nrandom sampled values (SI) */
     char **tmpl;          /* the file lines' template texts */
     char (*id)[PV_CASE_ID_LEN + 1];
+    struct pv_file_hash *files; /* the input files' content hashes, each file read once per plan */
+    size_t nfiles;
 } pv_plan;
 
 int pv_plan_make(const pv_study *s, pv_plan *p, pv_err *err);
@@ -46,6 +48,6 @@ long pv_plan_find(const pv_plan *p, const char *id);
 int pv_plan_subst(const pv_plan *p, size_t c, const char *text, const char *here_word, char **out, pv_err *err);
 
 /* The hash of case c (16 hex digits into id). */
-int pv_plan_case_hash(const pv_plan *p, size_t c, char id[PV_CASE_ID_LEN + 1], pv_err *err);
+int pv_plan_case_hash(pv_plan *p, size_t c, char id[PV_CASE_ID_LEN + 1], pv_err *err);
 
 #endif

@@ -6,6 +6,7 @@
  * sampling error; the statistics' percentiles and intervals. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "axisvalues.h"
@@ -257,11 +258,47 @@ static void test_stats(void)
           fabs(pv_norm_cdf(pv_norm_quantile(1e-10)) - 1e-10) < 1e-22, "%.17g", pv_norm_quantile(0.975));
 }
 
+
+/* The id holds the contents of the input files a command names, not where
+ * the study is: the same study and files in two folders give one id, an
+ * edited file another. */
+static void test_input_files(void)
+{
+    char d1[] = "/tmp/pvt-study-XXXXXX", d2[] = "/tmp/pvt-study-XXXXXX";
+    if (!mkdtemp(d1) || !mkdtemp(d2)) {
+        CHECK("input-files-tmp", 0, "mkdtemp failed");
+        return;
+    }
+    const char *text = "axis v = 1,2\nrun pvkernel par=${here}/k.par speed=${v}\nresult r = echo 1\n";
+    char path[64], id[3][17];
+    pv_err err;
+    const char *dirs[3] = {d1, d2, d1}, *content[3] = {"nq=32\n", "nq=32\n", "nq=64\n"};
+    int rc = 0;
+    for (int i = 0; i < 3 && !rc; i++) {
+        snprintf(path, sizeof path, "%s/k.par", dirs[i]);
+        FILE *fp = fopen(path, "w");
+        rc = !fp || fputs(content[i], fp) < 0 || fclose(fp);
+        pv_plan_free(&P);
+        pv_study_free(&S);
+        rc = rc || pv_study_parse(text, "t.study", dirs[i], &S, &err) || pv_plan_make(&S, &P, &err);
+        if (!rc)
+            snprintf(id[i], sizeof id[i], "%s", P.id[0]);
+    }
+    CHECK("id-independent-of-folder", rc == 0 && !strcmp(id[0], id[1]), "%s %s", id[0], id[1]);
+    CHECK("id-follows-input-file", rc == 0 && strcmp(id[0], id[2]), "%s %s", id[0], id[2]);
+    for (int i = 0; i < 2; i++) {
+        snprintf(path, sizeof path, "%s/k.par", dirs[i]);
+        remove(path);
+        remove(dirs[i]);
+    }
+}
+
 int main(void)
 {
     PVT_SUITE("study");
     test_errors();
     test_axes();
+    test_input_files();
     test_sample_k_any_n();
     test_moments();
     test_lhs();
