@@ -27,7 +27,7 @@ CFLAGS   ?= $(OPT) -g
 # The library's layers, lowest first (docs/ARCHITECTURE.md): each folder of
 # lib/ is one archive, and a folder includes only from the layers that
 # tests/layers.sh allows it (make check fails on a wrong-way include).
-LAYERS      := base frames ground track load measure signal building chain cli
+LAYERS      := base frames ground track load measure signal building chain cli study
 PV_CPPFLAGS := -D_XOPEN_SOURCE=700 $(LAYERS:%=-Ilib/%) $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PV_CFLAGS   := -std=c11 -Wall -Wextra
 # Libraries by need: only the tools that do linear algebra link OpenBLAS and
@@ -83,7 +83,7 @@ BASHCOMP  := $(TOOLS:$(B)/bin/%=$(B)/share/bash-completion/completions/%)
 VERSION_H := $(B)/pv_version.h
 VERSION_OBJ := $(patsubst %.c,$(B)/%.o,$(shell grep -l PV_VERSION /dev/null $(LIB_SRC) $(TOOL_SRC) $(TEST_SRC) $(BENCH_SRC) 2>/dev/null))
 
-.PHONY: all tools man uninstall tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness building examples examples-quick fuzz install clean version FORCE
+.PHONY: all tools man uninstall tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness building uncertainty examples examples-quick fuzz install clean version FORCE
 .DELETE_ON_ERROR:
 
 # bin/ holds copies of the release tools; install -C -m 755 copies only what
@@ -194,6 +194,9 @@ assess: all
 # free field, foundation and floor of two buildings (examples/building; SITES=)
 building: all
 	@$(MAKE) --no-print-directory -C examples/building
+# a Monte Carlo of an uncertain layered site with pvstudy (examples/uncertainty; SAMPLES=)
+uncertainty: all
+	@$(MAKE) --no-print-directory -C examples/uncertainty
 
 # ground vibration from rail roughness (examples/roughness; SITES=, SPEEDS=)
 roughness: all

@@ -23,3 +23,7 @@ if [ -x tests/bench/ab.sh ]; then
     echo "== against the base build (BASE=${BASE:-HEAD~1})"
     BUILD=$b tests/bench/ab.sh
 fi
+if [ -x tests/bench/study.sh ]; then
+    echo "== study"
+    tests/bench/study.sh
+fi

@@ -11,7 +11,7 @@ suite=examples
 set -o pipefail
 bin=${PV_BIN:-$(dirname "$(command -v pvkernel)")}
 
-STUDIES="fig5 speed-sweep harmonic-doppler pore-pressure-depth custom-train custom-soil layered-site ledsgard assessment roughness building"
+STUDIES="fig5 speed-sweep harmonic-doppler pore-pressure-depth custom-train custom-soil layered-site ledsgard assessment roughness building uncertainty"
 
 # run_study NAME: runs examples/NAME with QUICK=1 into $T/NAME, its output in
 # $T/NAME.log, make's status in $T/NAME.rc
@@ -213,3 +213,15 @@ bv() { awk -v f="$2" -v c="$3" '!/^#/ && $2 == f { print $c }' "$d/bands-$1.txt"
 check building/floor-resonance-band between "$(bv paper-house 20 6)" 8 15
 check building/foundation-low-frequency near "$(bv paper-house 4 5)" 0 1
 check building/layered-site-runs between "$(sv mezher2016 free 2)" 0.005 0.05
+# ---- uncertainty: the Monte Carlo of a layered site (quick: 16 samples;
+# VdB at 16 m p95 73.4 [65.0, 76.5], KB_Fmax p95 0.042)
+study uncertainty
+d=$T/uncertainty/study
+check uncertainty/picture png "$T/uncertainty/uncertainty.png"
+check uncertainty/convergence-picture png "$d/plot-VdB.png"
+st() { awk -F, -v m="$1" -v col="$2" 'NR == 1 { for (j = 1; j <= NF; j++) c[$j] = j; next } $1 == m { print $c[col] }' "$d/stats.csv"; }
+check uncertainty/samples test "$(st VdB n)" = 16 -a "$(wc -l < "$d/table.csv")" = 17
+check uncertainty/vdb-p95 between "$(st VdB p95)" 65 80
+check uncertainty/kbf-p95 between "$(st KB_Fmax p95)" 0.02 0.07
+check uncertainty/p95-inside-its-interval sh -c "awk -v l=$(st VdB p95_lo) -v p=$(st VdB p95) -v h=$(st VdB p95_hi) 'BEGIN { exit !(l <= p && p <= h && l < h) }'"
+check uncertainty/convergence-rows test "$(grep -c '^VdB,' "$d/convergence.csv")" = 2

@@ -19,6 +19,7 @@ declare -A allowed=(
     [building]="base frames ground measure building"
     [chain]="base frames ground track load measure signal chain"
     [cli]="base frames cli"
+    [study]="base study"
 )
 declare -A layer_of
 dup=""
