@@ -6,7 +6,10 @@
 #include <string.h>
 
 #include "assess.h"
+#include "casecheck.h"
 #include "casemeta.h"
+#include "chainframe.h"
+#include "chainkeys.h"
 #include "history.h"
 #include "tool.h"
 
@@ -94,71 +97,85 @@ typedef struct {
     char **names;
     double *y, *z;
     char hyd[64];
+    pv_meta site;      /* the first passage's case: the site every history must share */
+    char first[300];   /* its name in messages */
+    const char *timetable; /* the timetable's path, for messages */
 } layout;
 
-static void read_row(const pv_timetable_row *row, const char *comp, const char *recv, const char *hyd, double gain,
-                     layout *L,
-                     pv_passage **m)
+/* The hydraulic case's index in h (hydraulic=, else the first). */
+static size_t pick_case(const pv_history *h, const char *hyd)
+{
+    if (!hyd || !*hyd)
+        return 0;
+    int j = pv_axis_find_label(&h->ca.ax[3], hyd);
+    if (j < 0) {
+        char have[200];
+        pv_axis_join(&h->ca.ax[3], have, sizeof have);
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no hydraulic case '%s' (it has: %s)", h->where, hyd, have);
+    }
+    return (size_t)j;
+}
+
+/* The first row fixes the receivers (receiver= or those in the ground, z >= 0:
+ * not the rail or the embankment's top), the case and the site. */
+static void first_layout(const pv_history *h, const char *recv, size_t k, layout *L)
+{
+    L->names = pv_tool_alloc(&tool, h->nr, sizeof *L->names);
+    L->y = pv_tool_alloc(&tool, h->nr, sizeof *L->y);
+    L->z = pv_tool_alloc(&tool, h->nr, sizeof *L->z);
+    for (size_t r = 0; r < h->nr; r++) {
+        const char *lab = h->ca.ax[2].labels[r];
+        if (recv && *recv ? !has_word(recv, lab) : !(h->z[r] >= 0))
+            continue;
+        L->names[L->nr] = pv_tool_strdup(&tool, lab);
+        L->y[L->nr] = h->y[r];
+        L->z[L->nr++] = h->z[r];
+    }
+    check_words(recv, &h->ca.ax[2], h->where, "receiver");
+    if (L->nr == 0)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receiver in the ground (z >= 0): name some with receiver=",
+                     h->where);
+    snprintf(L->hyd, sizeof L->hyd, "%s", h->ca.ax[3].labels[k]);
+    if (pv_meta_copy_case(&L->site, &h->f.meta, NULL, 0))
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    snprintf(L->first, sizeof L->first, "%s", h->where);
+}
+
+/* What the passages of a timetable may differ in besides the train and its
+ * speed: the receivers and cases each history holds (found by name). */
+static const char *const passage_differ[] = {"load.", "train.", "harmonic.", "ifft.", "rough.", PV_KEY_Q_HALF,
+                                             PV_KEY_HYDRAULIC, PV_KEY_RECEIVERS_Y, PV_KEY_RECEIVERS_Z, NULL};
+
+/* A later row: the first row's case, site and receivers (checked before
+ * anything is allocated: a refusal leaves nothing behind). */
+static void check_layout(const pv_history *h, size_t k, const layout *L)
 {
     pv_err err = {0};
-    pv_history h;
-    memset(&h, 0, sizeof h);
-    snprintf(h.where, sizeof h.where, "%s (passage %s)", row->history, row->name);
-    pv_tool_read_one_frame(&tool, row->history, h.where, &h.f);
-    if (pv_history_load(&h, tool.name, &err))
-        pv_tool_die(&tool, &err);
-
-    /* the hydraulic case */
-    size_t k = 0;
-    if (hyd && *hyd) {
-        int j = pv_axis_find_label(&h.ca.ax[3], hyd);
-        if (j < 0) {
-            char have[200];
-            pv_axis_join(&h.ca.ax[3], have, sizeof have);
-            pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no hydraulic case '%s' (it has: %s)", h.where, hyd, have);
-        }
-        k = (size_t)j;
-    }
-    /* the receivers: the first row fixes them (receiver= or those in the
-     * ground, z >= 0: not the rail or the embankment's top) */
-    if (!L->names) {
-        L->names = pv_tool_alloc(&tool, h.nr, sizeof *L->names);
-        L->y = pv_tool_alloc(&tool, h.nr, sizeof *L->y);
-        L->z = pv_tool_alloc(&tool, h.nr, sizeof *L->z);
-        for (size_t r = 0; r < h.nr; r++) {
-            const char *lab = h.ca.ax[2].labels[r];
-            if (recv && *recv ? !has_word(recv, lab) : !(h.z[r] >= 0))
-                continue;
-            L->names[L->nr] = pv_tool_strdup(&tool, lab);
-            L->y[L->nr] = h.y[r];
-            L->z[L->nr++] = h.z[r];
-        }
-        check_words(recv, &h.ca.ax[2], h.where, "receiver");
-        if (L->nr == 0)
-            pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receiver in the ground (z >= 0): name some with receiver=",
-                         h.where);
-        snprintf(L->hyd, sizeof L->hyd, "%s", h.ca.ax[3].labels[k]);
-    } else if (strcmp(h.ca.ax[3].labels[k], L->hyd)) {
+    if (strcmp(h->ca.ax[3].labels[k], L->hyd))
         pv_tool_fail(&tool, PV_ERR_USAGE, "%s: hydraulic case '%s', the first passage's '%s' (name one with "
-                     "hydraulic=)", h.where, h.ca.ax[3].labels[k], L->hyd);
-    }
-    /* (checked before anything is allocated: a refusal leaves nothing behind) */
+                     "hydraulic=)", h->where, h->ca.ax[3].labels[k], L->hyd);
+    if (pv_case_check(&L->site, L->first, &h->f.meta, h->where, passage_differ, &err))
+        pv_tool_die(&tool, &err);
     for (size_t i = 0; i < L->nr; i++) {
-        int r = pv_axis_find_label(&h.ca.ax[2], L->names[i]);
+        int r = pv_axis_find_label(&h->ca.ax[2], L->names[i]);
         if (r < 0)
-            pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receiver '%s' (the first passage's history has)", h.where,
+            pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receiver '%s' (the first passage's history has)", h->where,
                          L->names[i]);
-        if (!pv_same_number(h.y[r] + 1, L->y[i] + 1, 1e-9) || !pv_same_number(h.z[r] + 1, L->z[i] + 1, 1e-9))
+        if (!pv_same_number(h->y[r] + 1, L->y[i] + 1, 1e-9) || !pv_same_number(h->z[r] + 1, L->z[i] + 1, 1e-9))
             pv_tool_fail(&tool, PV_ERR_USAGE, "%s: receiver '%s' is at y = %g, z = %g; in the first passage's "
-                         "history at y = %g, z = %g", h.where, L->names[i], h.y[r], h.z[r], L->y[i], L->z[i]);
+                         "history at y = %g, z = %g", h->where, L->names[i], h->y[r], h->z[r], L->y[i], L->z[i]);
     }
-    /* the velocities */
-    size_t ci[PV_CHAIN_MAX_COMPONENTS], nci = 0;
-    if (h.nc > PV_CHAIN_MAX_COMPONENTS)
-        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s has %zu components; a history has at most %d", h.where, h.nc,
+}
+
+/* The velocities to assess (component=, else every velocity); returns their number. */
+static size_t pick_velocities(const pv_history *h, const char *comp, size_t ci[PV_CHAIN_MAX_COMPONENTS])
+{
+    size_t nci = 0;
+    if (h->nc > PV_CHAIN_MAX_COMPONENTS)
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s has %zu components; a history has at most %d", h->where, h->nc,
                      PV_CHAIN_MAX_COMPONENTS);
-    for (size_t c = 0; c < h.nc; c++) {
-        const char *lab = h.ca.ax[1].labels[c];
+    for (size_t c = 0; c < h->nc; c++) {
+        const char *lab = h->ca.ax[1].labels[c];
         int want = comp && *comp ? has_word(comp, lab) : lab[0] == 'v';
         if (!want)
             continue;
@@ -166,43 +183,77 @@ static void read_row(const pv_timetable_row *row, const char *comp, const char *
             pv_tool_fail(&tool, PV_ERR_USAGE, "component=: '%s' is not a velocity (vx, vy, vz)", lab);
         ci[nci++] = c;
     }
-    check_words(comp, &h.ca.ax[1], h.where, "component");
+    check_words(comp, &h->ca.ax[1], h->where, "component");
     if (nci == 0) {
         char have[200];
-        pv_axis_join(&h.ca.ax[1], have, sizeof have);
+        pv_axis_join(&h->ca.ax[1], have, sizeof have);
         pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no velocity (it has: %s; run pvifft with components=vz)",
-                     h.where, have);
+                     h->where, have);
     }
-    pv_rfft *w = pv_rfft_new(h.N, &err);
+    return nci;
+}
+
+/* Each receiver's passage measures, the worst over the velocities ci. */
+static void measure_row(pv_history *h, const size_t *ci, size_t nci, size_t k, double gain, const layout *L,
+                        pv_passage *m)
+{
+    pv_err err = {0};
+    pv_rfft *w = pv_rfft_new(h->N, &err);
     if (!w)
         pv_tool_die(&tool, &err);
-    double *v = pv_tool_alloc(&tool, 3 * h.N, sizeof *v), *scratch = v + h.N;
-    *m = pv_tool_alloc(&tool, L->nr, sizeof **m);
+    double *v = pv_tool_alloc(&tool, 3 * h->N, sizeof *v), *scratch = v + h->N;
     for (size_t ri = 0; ri < L->nr; ri++)
         for (size_t i = 0; i < nci; i++) {
-            size_t r = (size_t)pv_axis_find_label(&h.ca.ax[2], L->names[ri]);
-            const double *x = pv_history_series(&h, ci[i], r, k);
-            for (size_t j = 0; j < h.N; j++)
+            size_t r = (size_t)pv_axis_find_label(&h->ca.ax[2], L->names[ri]);
+            const double *x = pv_history_series(h, ci[i], r, k);
+            for (size_t j = 0; j < h->N; j++)
                 v[j] = gain * x[j];
             pv_passage p;
-            const char *lab = h.ca.ax[1].labels[ci[i]];
-            pv_passage_measure(w, v, h.N, h.dt, lab[1] != 'z', &p, scratch);
+            const char *lab = h->ca.ax[1].labels[ci[i]];
+            pv_passage_measure(w, v, h->N, h->dt, lab[1] != 'z', &p, scratch);
             if (isnan(p.kbfmax) || isnan(p.kbft2) || isnan(p.vwmax) || isnan(p.vdv) || isnan(p.vdb)) {
                 char msg[400];
-                snprintf(msg, sizeof msg, "%s: the measures of %s at %s are not finite", h.where, lab,
-                         h.ca.ax[2].labels[r]);
+                snprintf(msg, sizeof msg, "%s: the measures of %s at %s are not finite", h->where, lab,
+                         h->ca.ax[2].labels[r]);
                 pv_rfft_free(w);
                 free(v);
-                pv_history_clear(&h);
+                pv_history_clear(h);
                 pv_tool_fail(&tool, PV_ERR_RUNTIME, "%s", msg);
             }
             if (i == 0)
-                (*m)[ri] = p;
+                m[ri] = p;
             else
-                pv_passage_worst(&(*m)[ri], &p);
+                pv_passage_worst(&m[ri], &p);
         }
     pv_rfft_free(w);
     free(v);
+}
+
+/* One timetable row: its history, checked against its labels and the first
+ * row's site, measured at every receiver into *m. */
+static void read_row(const pv_timetable *t, size_t i, const char *comp, const char *recv, const char *hyd,
+                     double gain, layout *L, pv_passage **m)
+{
+    pv_err err = {0};
+    const pv_timetable_row *row = &t->row[i];
+    pv_history h;
+    memset(&h, 0, sizeof h);
+    snprintf(h.where, sizeof h.where, "%s (passage %s)", row->history, row->name);
+    pv_tool_read_one_frame(&tool, row->history, h.where, &h.f);
+    if (pv_history_load(&h, tool.name, &err))
+        pv_tool_die(&tool, &err);
+    char line[200];
+    snprintf(line, sizeof line, "%s, passage %s", L->timetable, row->name);
+    if (pv_case_check_labels(&h.f.meta, row->history, line, row->train, row->speed, &err))
+        pv_tool_die(&tool, &err);
+    size_t k = pick_case(&h, hyd);
+    if (!L->names)
+        first_layout(&h, recv, k, L);
+    else
+        check_layout(&h, k, L);
+    size_t ci[PV_CHAIN_MAX_COMPONENTS], nci = pick_velocities(&h, comp, ci);
+    *m = pv_tool_alloc(&tool, L->nr, sizeof **m);
+    measure_row(&h, ci, nci, k, gain, L, *m);
     pv_history_clear(&h);
 }
 
@@ -292,8 +343,7 @@ CELL(c_fta_band, "%.1f@%sHz", a->fta.worst_band >= 0 ? a->fta.bands[a->fta.worst
      a->fta.worst_band >= 0 ? pv_band_nominal(a->fta.worst_band) : "-")
 CELL(c_fta_det, "%s", a->fta.detailed_met ? "met" : "NOT MET")
 
-static void print_table(const pv_timetable *t, const char *path, const pv_assess_opts *o, const layout *L,
-                        const pv_assessment *a, double building)
+static void print_header(const pv_timetable *t, const char *path, const layout *L, double building)
 {
     printf("# porovib assessment of timetable %s (docs/ASSESSMENT.md)\n", path);
     double day = 0, night = 0;
@@ -317,6 +367,10 @@ static void print_table(const pv_timetable *t, const char *path, const pv_assess
         printf(" %14s", c);
     }
     printf("\n");
+}
+
+static void print_din(const pv_assess_opts *o, const layout *L, const pv_assessment *a)
+{
     char g[80];
     const pv_din_result *dd = &a[0].din[PV_DAY], *dn = &a[0].din[PV_NIGHT];
     printf("## DIN 4150-2 (%s, %s railway)\n", o->din->name, o->urban ? "urban" : "surface");
@@ -331,6 +385,10 @@ static void print_table(const pv_timetable *t, const char *path, const pv_assess
     row("KB_FTr night", g, L->nr, a, c_din_tr_n);
     row("verdict night", "", L->nr, a, c_din_ok_n);
     row("night KB_FTi > 0.6: investigate", "6.5.3.5", L->nr, a, c_din_inv);
+}
+
+static void print_ns_ss_bs(const layout *L, const pv_assessment *a)
+{
     printf("## NS 8176 (v_w: W_m for velocity, 1 s; mm/s)\n");
     row("v_w,95 = mean + 1.8 sigma", "A .1 B .15 C .3 D .6", L->nr, a, c_ns_95);
     row("class", "C for new dwellings", L->nr, a, c_ns_cls);
@@ -342,6 +400,11 @@ static void print_table(const pv_timetable *t, const char *path, const pv_assess
     row("range day", "", L->nr, a, c_bs_rd);
     row("VDV night (8 h)", "0.1-0.2 / 0.2-0.4 / 0.4-0.8", L->nr, a, c_bs_n);
     row("range night", "", L->nr, a, c_bs_rn);
+}
+
+static void print_sbr_fta(const pv_assess_opts *o, const layout *L, const pv_assessment *a)
+{
+    char g[80];
     const pv_guide3 *sd = &o->sbr->g[PV_DAY], *sn = &o->sbr->g[PV_NIGHT];
     printf("## SBR Richtlijn B (%s; mm/s)\n", o->sbr->name);
     snprintf(g, sizeof g, "A1 %.3g A2 %.3g", sd->au, sd->ao);
@@ -363,6 +426,62 @@ static void print_table(const pv_timetable *t, const char *path, const pv_assess
     row("detailed verdict", "", L->nr, a, c_fta_det);
 }
 
+static void print_table(const pv_timetable *t, const char *path, const pv_assess_opts *o, const layout *L,
+                        const pv_assessment *a, double building)
+{
+    print_header(t, path, L, building);
+    print_din(o, L, a);
+    print_ns_ss_bs(L, a);
+    print_sbr_fta(o, L, a);
+}
+
+/* The options of every standard from the command line. */
+static pv_assess_opts assess_opts(const pv_args *a)
+{
+    static const char *const fta_curves[] = {"workshop", "office", "residential-day", "residential-night",
+                                             "vc-a", "vc-b", "vc-c", "vc-d", "vc-e"};
+    static const char *const areas[] = {"industrial", "commercial", "mixed", "residential", "special"};
+    static const char *const sbrs[] = {"dwelling", "office", "care", "assembly"};
+    pv_assess_opts o = {pv_din_area(areas[pv_get_choice(a, "area")]), pv_sbr_function(sbrs[pv_get_choice(a, "sbr")]),
+                        pv_get_choice(a, "railway") == 1, (int)pv_get_int(a, "fta"),
+                        fta_curves[pv_get_choice(a, "fta_curve")]};
+    return o;
+}
+
+/* The assessment as a stat frame: quantity x receiver. */
+static void write_frame(const layout *L, const pv_assessment *res, int compress)
+{
+    pv_err err = {0};
+    pv_frame f;
+    if (pv_frame_init(&f, PV_KIND_STAT, PV_F64, (size_t)NQ * L->nr, &err))
+        pv_tool_die(&tool, &err);
+    for (size_t r = 0; r < L->nr; r++)
+        quantities(&res[r], (double *)f.data + NQ * r);
+    pv_frame_set_axis_labels(&f, 1, "quantity", NQ, qnames);
+    pv_frame_set_axis_labels(&f, 2, "receiver", L->nr, (const char *const *)L->names);
+    if (pv_meta_put_list(&f.meta, "receivers.y", L->y, L->nr) || pv_meta_put_list(&f.meta, "receivers.z", L->z, L->nr))
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    pv_meta_set(&f.meta, "stat.measure", "assessment");
+    pv_meta_set(&f.meta, "stat.units",
+                "KB: 1; NS, SS, SBR: m/s; VDV: m/s^1.75; FTA: VdB re 2.54e-8 m/s, f: Hz; met/investigate: 1 "
+                "yes 0 no; NS_class 1-4 = A-D, 5 worse; SS_level 0 below 0.4 mm/s, 1 moderate, 2 probable; "
+                "BS_range 0 below, 1 low probability, 2 possible, 3 probable, 4 above");
+    pv_meta_set(&f.meta, "assess.hydraulic", "%s", L->hyd);
+    pv_tool_history(&tool, &f);
+    pv_tool_write_one_frame(&tool, &f, compress);
+    pv_frame_free(&f);
+}
+
+static void free_layout(layout *L)
+{
+    for (size_t r = 0; r < L->nr; r++)
+        free(L->names[r]);
+    free(L->names);
+    free(L->y);
+    free(L->z);
+    pv_meta_free(&L->site);
+}
+
 int main(int argc, char **argv)
 {
     pv_args *a = pv_tool_start(&tool, argc, argv);
@@ -371,22 +490,17 @@ int main(int argc, char **argv)
     pv_timetable *t = pv_tool_alloc(&tool, 1, sizeof *t);
     if (pv_timetable_load(path, t, &err))
         pv_tool_die(&tool, &err);
-    static const char *const fta_curves[] = {"workshop", "office", "residential-day", "residential-night",
-                                             "vc-a", "vc-b", "vc-c", "vc-d", "vc-e"};
-    static const char *const areas[] = {"industrial", "commercial", "mixed", "residential", "special"};
-    static const char *const sbrs[] = {"dwelling", "office", "care", "assembly"};
-    pv_assess_opts o = {pv_din_area(areas[pv_get_choice(a, "area")]), pv_sbr_function(sbrs[pv_get_choice(a, "sbr")]),
-                        pv_get_choice(a, "railway") == 1, (int)pv_get_int(a, "fta"),
-                        fta_curves[pv_get_choice(a, "fta_curve")]};
+    pv_assess_opts o = assess_opts(a);
     double building = pv_get_double(a, "building"), gain = pow(10, building / 20);
     int frames = pv_get_choice(a, "format") == 1;
     if (frames)
         pv_tool_refuse_terminal_output(&tool);
     layout L;
     memset(&L, 0, sizeof L);
+    L.timetable = path;
     pv_passage **m = pv_tool_alloc(&tool, t->n, sizeof *m);
     for (size_t i = 0; i < t->n; i++)
-        read_row(&t->row[i], pv_get_string(a, "component"), pv_get_string(a, "receiver"), pv_get_string(a, "hydraulic"),
+        read_row(t, i, pv_get_string(a, "component"), pv_get_string(a, "receiver"), pv_get_string(a, "hydraulic"),
                  gain, &L, &m[i]);
     pv_assessment *res = pv_tool_alloc(&tool, L.nr, sizeof *res);
     pv_passage *col = pv_tool_alloc(&tool, t->n, sizeof *col);
@@ -395,39 +509,13 @@ int main(int argc, char **argv)
             col[i] = m[i][r];
         pv_assess(t, col, &o, &res[r]);
     }
-    if (frames) {
-        pv_frame f;
-        if (pv_frame_init(&f, PV_KIND_STAT, PV_F64, (size_t)NQ * L.nr, &err))
-            pv_tool_die(&tool, &err);
-        for (size_t r = 0; r < L.nr; r++)
-            quantities(&res[r], (double *)f.data + NQ * r);
-        pv_frame_set_axis_labels(&f, 1, "quantity", NQ, qnames);
-        pv_frame_set_axis_labels(&f, 2, "receiver", L.nr, (const char *const *)L.names);
-        if (pv_meta_put_list(&f.meta, "receivers.y", L.y, L.nr) || pv_meta_put_list(&f.meta, "receivers.z", L.z, L.nr))
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-        pv_meta_set(&f.meta, "stat.measure", "assessment");
-        pv_meta_set(&f.meta, "stat.units",
-                    "KB: 1; NS, SS, SBR: m/s; VDV: m/s^1.75; FTA: VdB re 2.54e-8 m/s, f: Hz; met/investigate: 1 "
-                    "yes 0 no; NS_class 1-4 = A-D, 5 worse; SS_level 0 below 0.4 mm/s, 1 moderate, 2 probable; "
-                    "BS_range 0 below, 1 low probability, 2 possible, 3 probable, 4 above");
-        pv_meta_set(&f.meta, "assess.hydraulic", "%s", L.hyd);
-        pv_tool_history(&tool, &f);
-        pv_writer *wr = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
-        if (!wr)
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-        if (pv_write(wr, &f, &err) || pv_writer_close(wr, &err))
-            pv_tool_die(&tool, &err);
-        pv_frame_free(&f);
-    } else {
+    if (frames)
+        write_frame(&L, res, (int)pv_get_int(a, "compress"));
+    else
         print_table(t, path, &o, &L, res, building);
-    }
     for (size_t i = 0; i < t->n; i++)
         free(m[i]);
-    for (size_t r = 0; r < L.nr; r++)
-        free(L.names[r]);
-    free(L.names);
-    free(L.y);
-    free(L.z);
+    free_layout(&L);
     free(m);
     free(col);
     free(res);

@@ -200,21 +200,12 @@ static void check_same(const collected *c, const frame_info *fi, const char *nam
         fail_at(name, k, "q.dq changed within the stream", NULL);
 }
 
-/* The q values must form pvkernel's uniform grid q_n = q_0 + n dq. */
+/* The q values must form pvkernel's uniform grid q_n = q_0 + n dq (qstream.h). */
 static void check_grid(collected *c, const char *name)
 {
-    double dq = c->nq > 1 ? (c->q[c->nq - 1] - c->q[0]) / (double)(c->nq - 1) : c->dq;
-    if (!(dq > 0))
-        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: the q grid does not increase (dq = %g)", name, dq);
-    for (size_t n = 0; n < c->nq; n++)
-        if (fabs(c->q[n] - (c->q[0] + (double)n * dq)) > 1e-6 * dq)
-            pv_tool_fail(&tool, PV_ERR_FORMAT,
-                         "%s: q is not uniform (q[%zu] = %.10g, expected %.10g): pvifft needs pvkernel's grid",
-                         name, n, c->q[n], c->q[0] + (double)n * dq);
-    if (c->dq > 0 && !pv_same_number(dq, c->dq, 1e-6))
-        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: the q spacing %.10g disagrees with q.dq = %.10g", name,
-                     dq, c->dq);
-    c->dq = dq;
+    pv_err err = {0};
+    if (pv_q_grid_check(c->q, (long)c->nq, c->dq, c->half, name, &c->dq, &err))
+        pv_tool_die(&tool, &err);
     if (!(c->V > 0))
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: load.speed = %g m/s", name, c->V);
 }
@@ -227,9 +218,6 @@ static void unfold_half(collected *c, const char *name)
         if (c->omega[k] != 0)
             pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: q.half=conj with a harmonic load (harmonic.omega "
                          "= %g): only constant loads are real signals", name, c->omega[k]);
-    if (fabs(c->q[0] - 0.5 * c->dq) > 1e-6 * c->dq)
-        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: q.half=conj, but the grid starts at q = %.10g, not dq/2 = "
-                     "%.10g", name, c->q[0], 0.5 * c->dq);
     size_t nq = c->nq, per = c->per;
     double *q = pv_tool_alloc(&tool, 2 * nq, sizeof *q);
     double complex *L = pv_tool_alloc(&tool, 2 * nq * per, sizeof *L);

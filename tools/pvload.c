@@ -6,6 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "casecheck.h"
 #include "casemeta.h"
 #include "chainframe.h"
 #include "chainkeys.h"
@@ -66,6 +67,8 @@ typedef struct {
     char **hyd;
     double complex *F; /* n x nh */
     double omega, V;
+    char what[300];    /* "forces=FILE" */
+    pv_frame f;        /* pvrough's frame, kept for its case (payload read into F) */
 } dynamic_forces;
 
 typedef struct {
@@ -107,9 +110,32 @@ static void check_speed(double V, const char *what)
                      V, V * 3.6, PV_SPEED_MIN, PV_SPEED_MAX);
 }
 
+/* The kept hydraulic cases: asked for (hydraulic=), or all of the first input's axis ha. */
+static size_t kept_cases(const char *hyd_arg, const pv_axis *ha, const char *what, const char *hyd[PV_HYD_COUNT])
+{
+    pv_err err = {0};
+    pv_hydraulic hl[PV_HYD_COUNT];
+    int nh = 0;
+    if (hyd_arg) {
+        if (pv_parse_hydraulic_list(hyd_arg, hl, &nh, &err))
+            pv_tool_die(&tool, &err);
+        for (int h = 0; h < nh; h++)
+            hyd[h] = pv_hydraulic_name(hl[h]);
+        return (size_t)nh;
+    }
+    if (ha->n > PV_HYD_COUNT)
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: %zu hydraulic cases", what, ha->n);
+    for (size_t h = 0; h < ha->n; h++) {
+        int id = pv_hydraulic_from_name(ha->labels[h]);
+        if (id < 0)
+            pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: unknown hydraulic case '%s'", what, ha->labels[h]);
+        hyd[nh++] = pv_hydraulic_name(id);
+    }
+    return (size_t)nh;
+}
+
 /* The first frame set fixes what every later frame must match. */
-static void set_reference(reference *ref, input *in, size_t nin, const char *hyd_arg,
-                          const pv_args *a)
+static void set_reference(reference *ref, input *in, const char *hyd_arg, const pv_args *a)
 {
     char what[300];
     pv_err err = {0};
@@ -121,30 +147,9 @@ static void set_reference(reference *ref, input *in, size_t nin, const char *hyd
     ref->recv = ca.ax[1];
     memset(&ca.ax[0], 0, sizeof ca.ax[0]);
     memset(&ca.ax[1], 0, sizeof ca.ax[1]);
-    ca.ax[0].n = ca.ax[1].n = 0;
     ref->nc = ref->comp.n;
     ref->nr = ref->recv.n;
-    /* the kept hydraulic cases: asked for, or all of input 0 */
-    pv_hydraulic hl[PV_HYD_COUNT];
-    int nh = 0;
-    if (hyd_arg) {
-        if (pv_parse_hydraulic_list(hyd_arg, hl, &nh, &err))
-            pv_tool_die(&tool, &err);
-        for (int h = 0; h < nh; h++)
-            ref->hyd[h] = pv_hydraulic_name(hl[h]);
-    } else {
-        const pv_axis *ha = &ca.ax[2];
-        if (ha->n > PV_HYD_COUNT)
-            pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: %zu hydraulic cases", what, ha->n);
-        for (size_t h = 0; h < ha->n; h++) {
-            int id = pv_hydraulic_from_name(ha->labels[h]);
-            if (id < 0)
-                pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: unknown hydraulic case '%s'", what,
-                             ha->labels[h]);
-            ref->hyd[nh++] = pv_hydraulic_name(id);
-        }
-    }
-    ref->nh = (size_t)nh;
+    ref->nh = kept_cases(hyd_arg, &ca.ax[2], what, ref->hyd);
     pv_chain_axes_free(&ca);
     long qi;
     if (pv_meta_get_long(&in[0].f.meta, "q.count", &ref->qcount) || ref->qcount < 1)
@@ -169,7 +174,6 @@ static void set_reference(reference *ref, input *in, size_t nin, const char *hyd
     ref->ry = pv_tool_strdup(&tool, ry ? ry : "");
     ref->rz = pv_tool_strdup(&tool, rz ? rz : "");
     ref->last_index = -1;
-    (void)nin;
 }
 
 /* Checks one input's frame against the reference and finds its hydraulic cases. */
@@ -365,16 +369,12 @@ static double lockstep_q(reference *ref, input *in, size_t nin, long frame_no, d
     return q0;
 }
 
-/* L_h(q) = A_h S(q) H_h(q) over the harmonics, with the case and train metadata. */
-static void loaded_frame(const reference *ref, input *in, size_t nharm, const pv_train *train,
-                         const dynamic_forces *dyn, const int *dyn_h, double q, const double *om, const pv_args *a,
-                         pv_frame *out)
+/* L_h(q) = A_h S(q) H_h(q) over the harmonics into out's payload. */
+static void loaded_values(const reference *ref, const input *in, size_t nharm, const pv_train *train,
+                          const dynamic_forces *dyn, const int *dyn_h, double q, double complex *o)
 {
-    pv_err err = {0};
     size_t per = ref->nc * ref->nr;
-    if (pv_frame_init(out, PV_KIND_LOADED, PV_C128, per * ref->nh * nharm, &err))
-        pv_tool_die(&tool, &err);
-    double complex S = pv_train_sum(train, q), *o = out->data;
+    double complex S = pv_train_sum(train, q);
     for (size_t k = 0; k < nharm; k++) {
         const double complex *H = in[k].f.data;
         size_t nh_in = in[k].f.count / per;
@@ -394,12 +394,11 @@ static void loaded_frame(const reference *ref, input *in, size_t nharm, const pv
                 o[e + per * (h + ref->nh * k)] = A * S * H[e + per * hs];
         }
     }
-    static const char *const drop[] = {PV_KEY_UNITS, NULL};
-    if (pv_meta_copy_case(&out->meta, &in[0].f.meta, drop, 1))
-        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-    pv_frame_set_axis_labels(out, 1, "component", ref->nc, (const char *const *)ref->comp.labels);
-    pv_frame_set_axis_labels(out, 2, "receiver", ref->nr, (const char *const *)ref->recv.labels);
-    pv_frame_set_axis_labels(out, 3, "hydraulic", ref->nh, ref->hyd);
+}
+
+/* The harmonic axis h0, h1, ... and the harmonics' metadata. */
+static void harmonic_meta(pv_frame *out, size_t nharm, const double *om, const pv_args *a)
+{
     char **hn = pv_tool_alloc(&tool, nharm, sizeof *hn);
     char *hb = pv_tool_alloc(&tool, nharm, 24);
     for (size_t k = 0; k < nharm; k++) {
@@ -409,12 +408,6 @@ static void loaded_frame(const reference *ref, input *in, size_t nharm, const pv
     pv_frame_set_axis_labels(out, 4, "harmonic", nharm, (const char *const *)hn);
     free(hn);
     free(hb);
-    char hyd[128] = "";
-    for (size_t h = 0; h < ref->nh; h++) {
-        strcat(hyd, h ? "," : "");
-        strcat(hyd, ref->hyd[h]);
-    }
-    pv_meta_set(&out->meta, PV_KEY_HYDRAULIC, "%s", hyd);
     const double *amp, *phase;
     pv_get_list(a, "amp", &amp);
     pv_get_list(a, "phase", &phase);
@@ -423,9 +416,42 @@ static void loaded_frame(const reference *ref, input *in, size_t nharm, const pv
     pv_meta_put_list(&out->meta, "harmonic.phase", phase, nharm);
     pv_meta_set(&out->meta, "harmonic.convention",
                 "force amplitude F_k amp cos(Omega t - phase), phase in degrees");
+}
+
+/* What of pvrough's frame the loaded stream carries on: its wheel, so that a
+ * grid of load frequencies can check it has one vehicle. */
+static const char *const forces_keys[] = {"rough.vehicle", "rough.vehicle.source", "rough.cross", NULL};
+
+/* The loaded frame of this q, with the case, the harmonics and the train. */
+static void loaded_frame(const reference *ref, input *in, size_t nharm, const pv_train *train,
+                         const dynamic_forces *dyn, const int *dyn_h, double q, const double *om, const pv_args *a,
+                         pv_frame *out)
+{
+    pv_err err = {0};
+    if (pv_frame_init(out, PV_KIND_LOADED, PV_C128, ref->nc * ref->nr * ref->nh * nharm, &err))
+        pv_tool_die(&tool, &err);
+    loaded_values(ref, in, nharm, train, dyn, dyn_h, q, out->data);
+    static const char *const drop[] = {PV_KEY_UNITS, NULL};
+    if (pv_meta_copy_case(&out->meta, &in[0].f.meta, drop, 1))
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    pv_frame_set_axis_labels(out, 1, "component", ref->nc, (const char *const *)ref->comp.labels);
+    pv_frame_set_axis_labels(out, 2, "receiver", ref->nr, (const char *const *)ref->recv.labels);
+    pv_frame_set_axis_labels(out, 3, "hydraulic", ref->nh, ref->hyd);
+    char hyd[128] = "";
+    for (size_t h = 0; h < ref->nh; h++) {
+        strcat(hyd, h ? "," : "");
+        strcat(hyd, ref->hyd[h]);
+    }
+    pv_meta_set(&out->meta, PV_KEY_HYDRAULIC, "%s", hyd);
+    harmonic_meta(out, nharm, om, a);
     put_train_meta(&out->meta, train);
     if (dyn) {
         pv_meta_set(&out->meta, "load.dynamic", "pvrough's contact forces per m of roughness (forces=)");
+        for (size_t i = 0; forces_keys[i]; i++) {
+            const char *v = pv_meta_get(&dyn->f.meta, forces_keys[i]);
+            if (v)
+                pv_meta_set(&out->meta, forces_keys[i], "%s", v);
+        }
         pv_meta_set(&out->meta, PV_KEY_UNITS, "m (displacements), Pa (pf) per 1/m of q, per m of roughness");
     } else {
         pv_meta_set(&out->meta, PV_KEY_UNITS, "m (displacements), Pa (pf) per 1/m of q");
@@ -438,24 +464,15 @@ static void loaded_frame(const reference *ref, input *in, size_t nharm, const pv
 static void read_forces(const char *path, const pv_train *train, dynamic_forces *d)
 {
     pv_err err = {0};
-    const char *name;
-    FILE *fp;
-    pv_reader *rd = pv_tool_open_reader(&tool, path, &name, &fp);
-    pv_frame f;
-    memset(&f, 0, sizeof f);
-    int rc = pv_read(rd, &f, &err);
-    if (rc < 0)
-        pv_tool_die(&tool, &err);
-    if (rc == 0)
-        pv_tool_fail(&tool, PV_ERR_FORMAT, "forces=%s: no frames (an empty stream)", name);
+    snprintf(d->what, sizeof d->what, "forces=%s", path);
+    const char *what = d->what;
+    pv_tool_read_one_frame(&tool, path, what, &d->f);
     static const char *const ax[] = {"quantity", "axle", "hydraulic", NULL};
     pv_chain_axes ca;
-    char what[300];
-    snprintf(what, sizeof what, "forces=%s", name);
-    const char *meas = pv_meta_get(&f.meta, "stat.measure");
-    if (f.kind != PV_KIND_STAT || f.dtype != PV_F64 || !meas || strcmp(meas, "forces"))
+    const char *meas = pv_meta_get(&d->f.meta, "stat.measure");
+    if (d->f.kind != PV_KIND_STAT || d->f.dtype != PV_F64 || !meas || strcmp(meas, "forces"))
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s is not pvrough's forces frame", what);
-    if (pv_chain_axes_get(&f, ax, what, &ca, &err))
+    if (pv_chain_axes_get(&d->f, ax, what, &ca, &err))
         pv_tool_die(&tool, &err);
     if (ca.ax[0].n != 3 || strcmp(ca.ax[0].labels[0], "F_re") || strcmp(ca.ax[0].labels[1], "F_im"))
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: the quantity axis is not F_re, F_im, F_abs", what);
@@ -464,41 +481,48 @@ static void read_forces(const char *path, const pv_train *train, dynamic_forces 
                      train->n);
     double *pos = NULL;
     size_t np = 0;
-    if (pv_meta_get_list(&f.meta, "train.positions", &pos, &np, &err) || np != train->n)
+    if (pv_meta_get_list(&d->f.meta, "train.positions", &pos, &np, &err) || np != train->n)
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s lacks the train's %zu axle positions", what, train->n);
     for (size_t i = 0; i < np; i++)
         if (fabs(pos[i] - train->ax[i].pos) > 1e-9 * (1 + fabs(pos[i])))
             pv_tool_fail(&tool, PV_ERR_USAGE, "%s: axle %zu at %g m, the train's at %g m: not this train's forces",
                          what, i, pos[i], train->ax[i].pos);
     free(pos);
-    if (pv_meta_get_double(&f.meta, PV_KEY_LOAD_OMEGA, &d->omega) ||
-        pv_meta_get_double(&f.meta, PV_KEY_LOAD_SPEED, &d->V))
+    const char *tn = pv_meta_get(&d->f.meta, "train.name");
+    if (!tn || strcmp(tn, train->name))
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%s are the forces of the train '%s', not of %s (its loads set the "
+                     "contact spring)", what, tn ? tn : "(none)", train->name);
+    if (pv_meta_get_double(&d->f.meta, PV_KEY_LOAD_OMEGA, &d->omega) ||
+        pv_meta_get_double(&d->f.meta, PV_KEY_LOAD_SPEED, &d->V))
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s lacks load.omega or load.speed", what);
     d->n = train->n;
     d->nh = ca.ax[2].n;
     d->hyd = pv_tool_alloc(&tool, d->nh, sizeof *d->hyd);
     d->F = pv_tool_alloc(&tool, d->n * d->nh, sizeof *d->F);
-    const double *v = f.data;
+    const double *v = d->f.data;
     for (size_t h = 0; h < d->nh; h++) {
         d->hyd[h] = pv_tool_strdup(&tool, ca.ax[2].labels[h]);
-        for (size_t i = 0; i < d->n; i++) {
-            const double *e = v + 3 * (i + d->n * h);
-            d->F[i + d->n * h] = e[0] + I * e[1];
-        }
+        for (size_t i = 0; i < d->n; i++)
+            d->F[i + d->n * h] = v[3 * (i + d->n * h)] + I * v[3 * (i + d->n * h) + 1];
     }
     pv_chain_axes_free(&ca);
-    pv_frame_free(&f);
-    if (pv_read(rd, &f, &err) != 0)
-        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s holds more than one frame", what);
-    pv_tool_close_reader(rd, fp);
 }
 
-/* The forces= frame fits the stream: its speed, load frequency and cases. */
+/* What pvrough's frame may hold otherwise than the stream it is loaded on:
+ * speed and frequency (checked to a tolerance), the cases (found by name),
+ * the grid's size (pvrough drops it) and what pvrough adds. */
+static const char *const forces_differ[] = {PV_KEY_LOAD_SPEED, PV_KEY_LOAD_OMEGA, PV_KEY_HYDRAULIC, "rough.", "stat.",
+                                            "train.", NULL};
+
+/* The forces= frame fits the stream: its speed, load frequency, cases and case. */
 static void match_forces(const dynamic_forces *d, const reference *ref, const input *in, int *dyn_h)
 {
+    pv_err err = {0};
     if (!pv_same_number(d->V, ref->V, 1e-9) || !pv_same_number(d->omega, in[0].omega, 1e-9))
         pv_tool_fail(&tool, PV_ERR_USAGE, "forces= were computed at %g m/s and %g Hz; %s is at %g m/s and %g Hz",
                      d->V, d->omega / (2 * M_PI), in[0].name, ref->V, in[0].omega / (2 * M_PI));
+    if (pv_case_check(&in[0].f.meta, in[0].name, &d->f.meta, d->what, forces_differ, &err))
+        pv_tool_die(&tool, &err);
     for (size_t h = 0; h < ref->nh; h++) {
         dyn_h[h] = -1;
         for (size_t j = 0; j < d->nh; j++)
@@ -523,6 +547,41 @@ static void close_inputs(input *in, size_t nin)
     }
 }
 
+/* forces=: pvrough's frame in place of the static loads (one input, no amp=, phase=, force=). */
+static int open_forces(const pv_args *a, size_t nin, const pv_train *train, dynamic_forces *dyn)
+{
+    memset(dyn, 0, sizeof *dyn);
+    if (!pv_is_set(a, "forces"))
+        return 0;
+    if (nin != 1 || pv_is_set(a, "amp") || pv_is_set(a, "phase") || pv_is_set(a, "force"))
+        pv_tool_fail(&tool, PV_ERR_USAGE, "forces= takes one input and no amp=, phase= or force=");
+    read_forces(pv_get_string(a, "forces"), train, dyn);
+    return 1;
+}
+
+/* The first step's frames fix the reference. */
+static void first_step(reference *ref, input *in, const pv_args *a)
+{
+    pv_err err = {0};
+    if (pv_frame_expect_kind(&in[0].f, PV_KIND_COUPLED, tool.name, &err))
+        pv_tool_die(&tool, &err);
+    set_reference(ref, in, pv_is_set(a, "hydraulic") ? pv_get_string(a, "hydraulic") : NULL, a);
+}
+
+static void free_all(reference *ref, dynamic_forces *dyn, double *om)
+{
+    free(om);
+    for (size_t h = 0; h < dyn->nh; h++)
+        free(dyn->hyd[h]);
+    free(dyn->hyd);
+    free(dyn->F);
+    pv_frame_free(&dyn->f);
+    pv_axis_free(&ref->comp);
+    pv_axis_free(&ref->recv);
+    free(ref->ry);
+    free(ref->rz);
+}
+
 int main(int argc, char **argv)
 {
     pv_args *a = pv_tool_start(&tool, argc, argv);
@@ -540,20 +599,11 @@ int main(int argc, char **argv)
     memset(&ref, 0, sizeof ref);
     double *om = pv_tool_alloc(&tool, nin, sizeof *om);
     dynamic_forces dyn;
-    memset(&dyn, 0, sizeof dyn);
-    int have_dyn = pv_is_set(a, "forces"), dyn_h[PV_HYD_COUNT];
-    if (have_dyn) {
-        if (nin != 1 || pv_is_set(a, "amp") || pv_is_set(a, "phase") || pv_is_set(a, "force"))
-            pv_tool_fail(&tool, PV_ERR_USAGE, "forces= takes one input and no amp=, phase= or force=");
-        read_forces(pv_get_string(a, "forces"), &train, &dyn);
-    }
+    int have_dyn = open_forces(a, nin, &train, &dyn), dyn_h[PV_HYD_COUNT];
     long frame_no = 0;
     for (; read_all(in, nin, frame_no); frame_no++) {
-        if (frame_no == 0) {
-            if (pv_frame_expect_kind(&in[0].f, PV_KIND_COUPLED, tool.name, &err))
-                pv_tool_die(&tool, &err);
-            set_reference(&ref, in, nin, pv_is_set(a, "hydraulic") ? pv_get_string(a, "hydraulic") : NULL, a);
-        }
+        if (frame_no == 0)
+            first_step(&ref, in, a);
         double q = lockstep_q(&ref, in, nin, frame_no, om);
         if (frame_no == 0 && have_dyn) {
             if (ref.half)
@@ -574,15 +624,7 @@ int main(int argc, char **argv)
     close_inputs(in, nin);
     if (pv_writer_close(wr, &err))
         pv_tool_die(&tool, &err);
-    free(om);
-    for (size_t h = 0; h < dyn.nh; h++)
-        free(dyn.hyd[h]);
-    free(dyn.hyd);
-    free(dyn.F);
-    pv_axis_free(&ref.comp);
-    pv_axis_free(&ref.recv);
-    free(ref.ry);
-    free(ref.rz);
+    free_all(&ref, &dyn, om);
     pv_train_free(&train);
     pv_args_free(a);
     pv_tool_finish(&tool);

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "casecheck.h"
 #include "casemeta.h"
 #include "chainframe.h"
 #include "chainkeys.h"
@@ -66,61 +67,53 @@ typedef struct {
     double *E; /* NB x nr x nh: (1/2pi) sum |w L|^2 dq / V, per m^2 of roughness */
 } run;
 
-/* The first input, whose receivers, cases, speed and train the others must share. */
 typedef struct {
-    pv_dyn_run first;
-    int set;
-} layout;
+    const char *comp; /* vx, vy or vz */
+    run *R;           /* one per input, in the order given */
+} taking;
 
-/* One loaded stream: its band energies into R, its layout against the first input's. */
-static void read_run(const char *path, const char *comp, layout *lay, run *R)
+/* One loaded stream's band energies (pv_dyn_grid_read has checked its case). */
+static int band_energies(pv_dyn_run *D, size_t j, void *ctx, pv_err *err)
 {
-    pv_err err = {0};
-    const char *name;
-    FILE *fp;
-    pv_reader *rd = pv_tool_open_reader(&tool, path, &name, &fp);
-    memset(R, 0, sizeof *R);
-    pv_dyn_run D;
-    if (pv_dyn_run_read(rd, name, tool.name, &D, &err))
-        pv_tool_die(&tool, &err);
-    pv_tool_close_reader(rd, fp);
-    /* the displacement whose velocity is asked */
-    char uname[3] = {'u', comp[1], 0};
-    int c = pv_axis_find_label(&D.ca.ax[0], uname);
+    const char *comp = ((taking *)ctx)->comp;
+    run *R = &((taking *)ctx)->R[j];
+    char uname[3] = {'u', comp[1], 0}; /* the displacement whose velocity is asked */
+    int c = pv_axis_find_label(&D->ca.ax[0], uname);
     if (c < 0)
-        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s has no component %s", name, uname);
-    if (lay->set && pv_dyn_run_same_layout(&lay->first, &D, name, &err))
-        pv_tool_die(&tool, &err);
-    size_t nr = D.ca.ax[1].n, nh = D.ca.ax[2].n;
-    R->omega = D.omega;
+        return pv_fail(err, PV_ERR_FORMAT, "%s has no component %s", D->name, uname);
+    size_t nr = D->ca.ax[1].n, nh = D->ca.ax[2].n;
+    R->omega = D->omega;
     R->E = pv_tool_alloc(&tool, NB * nr * nh, sizeof *R->E);
-    for (long n = 0; n < D.nq; n++) {
-        double w = D.omega + D.q[n] * D.V, fr = fabs(w) / (2 * M_PI);
+    for (long n = 0; n < D->nq; n++) {
+        double w = D->omega + D->q[n] * D->V, fr = fabs(w) / (2 * M_PI);
         int b = (int)floor(10 * log10(fr) + 0.5);
         if (fr > 0 && b >= 0 && b < NB && fr >= band_lo(b) && fr < band_hi(b))
             for (size_t h = 0; h < nh; h++)
                 for (size_t r = 0; r < nr; r++) {
-                    double complex v = -I * w * pv_dyn_run_at(&D, n, (size_t)c, r, h);
-                    R->E[b + NB * (r + nr * h)] += pv_cabs2(v) * D.dq / (2 * M_PI * D.V);
+                    double complex v = -I * w * pv_dyn_run_at(D, n, (size_t)c, r, h);
+                    R->E[b + NB * (r + nr * h)] += pv_cabs2(v) * D->dq / (2 * M_PI * D->V);
                 }
     }
-    if (lay->set) {
-        pv_dyn_run_free(&D);
-    } else { /* kept whole: one input's values */
-        lay->first = D;
-        lay->set = 1;
-    }
+    return 0;
 }
 
+/* What a quasi-static history may hold otherwise than the grid's streams: the
+ * load frequency, pvifft's choices, a q > 0 half, more receivers or cases
+ * (they are found by name). */
+static const char *const static_differ[] = {PV_KEY_LOAD_OMEGA, "load.dynamic", "harmonic.", "ifft.", "rough.",
+                                            PV_KEY_Q_HALF, PV_KEY_HYDRAULIC, PV_KEY_RECEIVERS_Y,
+                                            PV_KEY_RECEIVERS_Z, NULL};
+
 /* The quasi-static history's band energies int v^2 dt, per (receiver, case). */
-static void static_energies(const char *path, const char *comp, const layout *lay, double *Es)
+static void static_energies(const char *path, const char *comp, const pv_dyn_run *grid, double *Es)
 {
     pv_err err = {0};
     pv_history h;
     memset(&h, 0, sizeof h);
     snprintf(h.where, sizeof h.where, "static=%s", path);
     pv_tool_read_one_frame(&tool, path, h.where, &h.f);
-    if (pv_history_load(&h, tool.name, &err))
+    if (pv_history_load(&h, tool.name, &err) ||
+        pv_case_check(&grid->first.meta, grid->name, &h.f.meta, h.where, static_differ, &err))
         pv_tool_die(&tool, &err);
     int c = pv_axis_find_label(&h.ca.ax[1], comp);
     if (c < 0)
@@ -128,7 +121,7 @@ static void static_energies(const char *path, const char *comp, const layout *la
     pv_rfft *w = pv_rfft_new(h.N, &err);
     if (!w)
         pv_tool_die(&tool, &err);
-    const pv_axis *recv = &lay->first.ca.ax[1], *hyd = &lay->first.ca.ax[2];
+    const pv_axis *recv = &grid->ca.ax[1], *hyd = &grid->ca.ax[2];
     for (size_t r = 0; r < recv->n; r++) {
         int hr = pv_axis_find_label(&h.ca.ax[2], recv->labels[r]);
         for (size_t k = 0; k < hyd->n; k++) {
@@ -151,13 +144,121 @@ static int by_omega(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-int main(int argc, char **argv)
+/* The levels of one run: the grid, its weights, the sums and the static part. */
+typedef struct {
+    size_t nf, nser;
+    run *R;           /* sorted by omega */
+    pv_dyn_run first; /* the first input: the layout */
+    double T, V;
+    double *E, *Es;   /* NB x nser; Es NULL without static= */
+} levels;
+
+/* Reads the grid, E = sum_j S(kappa_j) dkappa_j E_j with the grid's trapezoid weights. */
+static void read_grid(const pv_args *a, const char *comp, levels *lv)
 {
-    pv_args *a = pv_tool_start(&tool, argc, argv);
     pv_err err = {0};
     pv_roughness rough;
     if (pv_roughness_get(pv_get_string(a, "roughness"), &rough, &err))
         pv_tool_die(&tool, &err);
+    size_t nf = lv->nf = pv_args_nfiles(a);
+    const char **paths = pv_tool_alloc(&tool, nf, sizeof *paths);
+    for (size_t i = 0; i < nf; i++)
+        paths[i] = pv_args_file(a, i);
+    taking tk = {comp, pv_tool_alloc(&tool, nf, sizeof(run))};
+    if (pv_dyn_grid_read(paths, nf, tool.name, &lv->first, band_energies, &tk, &err))
+        pv_tool_die(&tool, &err);
+    free(paths);
+    lv->R = tk.R;
+    qsort(lv->R, nf, sizeof *lv->R, by_omega);
+    lv->nser = lv->first.ca.ax[1].n * lv->first.ca.ax[2].n;
+    lv->V = lv->first.V;
+    lv->T = pv_get_double(a, "tpass");
+    if (lv->T == 0)
+        lv->T = lv->first.length / lv->V;
+    if (!(lv->T > 0))
+        pv_tool_fail(&tool, PV_ERR_USAGE, "tpass=0 and the streams carry no train.length: give tpass=");
+    double *om = pv_tool_alloc(&tool, nf, sizeof *om), *wj = pv_tool_alloc(&tool, nf, sizeof *wj);
+    for (size_t j = 0; j < nf; j++)
+        om[j] = lv->R[j].omega;
+    if (pv_roughness_grid_weights(&rough, pv_get_string(a, "roughness"), om, nf, lv->V, pv_get_double(a, "patch"),
+                                  wj, &err))
+        pv_tool_die(&tool, &err);
+    lv->E = pv_tool_alloc(&tool, NB * lv->nser, sizeof *lv->E);
+    for (size_t j = 0; j < nf; j++)
+        for (size_t e = 0; e < NB * lv->nser; e++)
+            lv->E[e] += wj[j] * lv->R[j].E[e];
+    free(om);
+    free(wj);
+}
+
+static const char *const parts[] = {"dynamic", "static", "total"};
+
+/* The levels frame: f x part x receiver x hydraulic. */
+static void levels_frame(const levels *lv, const pv_args *a, pv_frame *out)
+{
+    pv_err err = {0};
+    int nq = lv->Es ? 3 : 1;
+    double ref2 = 1e-18, T = lv->T;
+    if (pv_frame_init(out, PV_KIND_STAT, PV_F64, (size_t)NB * nq * lv->nser, &err))
+        pv_tool_die(&tool, &err);
+    double *o = out->data;
+    for (size_t s = 0; s < lv->nser; s++)
+        for (int b = 0; b < NB; b++) {
+            double ed = lv->E[b + NB * s];
+            o[b + NB * (0 + nq * s)] = 10 * log10(ed / T / ref2);
+            if (lv->Es) {
+                o[b + NB * (1 + nq * s)] = 10 * log10(lv->Es[b + NB * s] / T / ref2);
+                o[b + NB * (2 + nq * s)] = 10 * log10((ed + lv->Es[b + NB * s]) / T / ref2);
+            }
+        }
+    double fc[NB];
+    for (int b = 0; b < NB; b++)
+        fc[b] = band_centre(b);
+    const pv_axis *recv = &lv->first.ca.ax[1], *hyd = &lv->first.ca.ax[2];
+    pv_frame_set_axis_coords(out, 1, "f", NB, fc, "Hz");
+    pv_frame_set_axis_labels(out, 2, "part", (size_t)nq, parts);
+    pv_frame_set_axis_labels(out, 3, "receiver", recv->n, (const char *const *)recv->labels);
+    pv_frame_set_axis_labels(out, 4, "hydraulic", hyd->n, (const char *const *)hyd->labels);
+    for (size_t e = 0; e < out->count; e++)
+        if (!isfinite(o[e])) {
+            pv_meta_set(&out->meta, PV_META_NONFINITE, "-inf: a band without energy");
+            break;
+        }
+    pv_meta_set(&out->meta, "stat.measure", "roughness-levels");
+    pv_meta_set(&out->meta, "stat.units", "dB re 1e-9 m/s, equivalent level over %.6g s", T);
+    pv_meta_set(&out->meta, "rough.spectrum", "%s", pv_get_string(a, "roughness"));
+    pv_meta_set(&out->meta, "rough.grid", "%zu load frequencies, %g-%g Hz", lv->nf, lv->R[0].omega / (2 * M_PI),
+                lv->R[lv->nf - 1].omega / (2 * M_PI));
+    pv_tool_history(&tool, out);
+}
+
+/* The gnuplot table of the levels frame. */
+static void print_levels(const levels *lv, const pv_args *a, const char *comp, const pv_frame *out)
+{
+    const pv_axis *recv = &lv->first.ca.ax[1], *hyd = &lv->first.ca.ax[2];
+    int nq = lv->Es ? 3 : 1;
+    const double *o = out->data;
+    size_t nr = recv->n, nf = lv->nf;
+    printf("# pvrlevels: %s one-third-octave levels, dB re 1e-9 m/s, L_eq over %.4g s; roughness=%s; %zu load "
+           "frequencies %.4g-%.4g Hz at %.4g km/h\n", comp, lv->T, pv_get_string(a, "roughness"), nf,
+           lv->R[0].omega / (2 * M_PI), lv->R[nf - 1].omega / (2 * M_PI), lv->V * 3.6);
+    printf("# f[Hz] f_nominal[Hz]");
+    for (size_t s = 0; s < lv->nser; s++)
+        for (int p = 0; p < nq; p++)
+            printf(" %s@%s@%s[dB]", parts[p], recv->labels[s % nr], hyd->labels[s / nr]);
+    printf("\n");
+    for (int b = 0; b < NB; b++) {
+        printf("%.10g %s", band_centre(b), nominal[b]);
+        for (size_t s = 0; s < lv->nser; s++)
+            for (int p = 0; p < nq; p++)
+                printf(" %.6g", o[b + NB * (p + nq * s)]);
+        printf("\n");
+    }
+}
+
+int main(int argc, char **argv)
+{
+    pv_args *a = pv_tool_start(&tool, argc, argv);
     static const char *const comps[] = {"vx", "vy", "vz"};
     const char *comp = comps[pv_get_choice(a, "component")];
     size_t nf = pv_args_nfiles(a);
@@ -165,103 +266,26 @@ int main(int argc, char **argv)
         pv_tool_fail(&tool, PV_ERR_USAGE, "give the loaded streams of the frequency grid as files");
     if (nf == 1)
         pv_tool_fail(&tool, PV_ERR_USAGE, "one frequency is no grid: give at least two loaded streams");
-    layout lay;
-    memset(&lay, 0, sizeof lay);
-    run *R = pv_tool_alloc(&tool, nf, sizeof *R);
-    for (size_t i = 0; i < nf; i++)
-        read_run(pv_args_file(a, i), comp, &lay, &R[i]);
-    qsort(R, nf, sizeof *R, by_omega);
-    const pv_axis *recv = &lay.first.ca.ax[1], *hyd = &lay.first.ca.ax[2];
-    size_t nr = recv->n, nh = hyd->n;
-    double V = lay.first.V, T = pv_get_double(a, "tpass");
-    if (T == 0)
-        T = lay.first.length / V;
-    if (!(T > 0))
-        pv_tool_fail(&tool, PV_ERR_USAGE, "tpass=0 and the streams carry no train.length: give tpass=");
-    /* E = sum_j S(kappa_j) dkappa_j E_j, trapezoid weights over the sorted grid */
-    size_t nser = nr * nh;
-    double *E = pv_tool_alloc(&tool, NB * nser, sizeof *E), *om = pv_tool_alloc(&tool, nf, sizeof *om);
-    double *wj = pv_tool_alloc(&tool, nf, sizeof *wj);
-    for (size_t j = 0; j < nf; j++)
-        om[j] = R[j].omega;
-    if (pv_roughness_grid_weights(&rough, pv_get_string(a, "roughness"), om, nf, V, pv_get_double(a, "patch"), wj,
-                                  &err))
-        pv_tool_die(&tool, &err);
-    for (size_t j = 0; j < nf; j++)
-        for (size_t e = 0; e < NB * nser; e++)
-            E[e] += wj[j] * R[j].E[e];
-    double *Es = NULL;
+    levels lv;
+    memset(&lv, 0, sizeof lv);
+    read_grid(a, comp, &lv);
     if (pv_is_set(a, "static")) {
-        Es = pv_tool_alloc(&tool, NB * nser, sizeof *Es);
-        static_energies(pv_get_string(a, "static"), comp, &lay, Es);
+        lv.Es = pv_tool_alloc(&tool, NB * lv.nser, sizeof *lv.Es);
+        static_energies(pv_get_string(a, "static"), comp, &lv.first, lv.Es);
     }
-    int nq = Es ? 3 : 1;
-    double ref2 = 1e-18;
     pv_frame out;
-    if (pv_frame_init(&out, PV_KIND_STAT, PV_F64, (size_t)NB * nq * nser, &err))
-        pv_tool_die(&tool, &err);
-    double *o = out.data;
-    for (size_t s = 0; s < nser; s++)
-        for (int b = 0; b < NB; b++) {
-            double ed = E[b + NB * s];
-            o[b + NB * (0 + nq * s)] = 10 * log10(ed / T / ref2);
-            if (Es) {
-                o[b + NB * (1 + nq * s)] = 10 * log10(Es[b + NB * s] / T / ref2);
-                o[b + NB * (2 + nq * s)] = 10 * log10((ed + Es[b + NB * s]) / T / ref2);
-            }
-        }
-    double fc[NB];
-    for (int b = 0; b < NB; b++)
-        fc[b] = band_centre(b);
-    static const char *const parts[] = {"dynamic", "static", "total"};
-    pv_frame_set_axis_coords(&out, 1, "f", NB, fc, "Hz");
-    pv_frame_set_axis_labels(&out, 2, "part", (size_t)nq, parts);
-    pv_frame_set_axis_labels(&out, 3, "receiver", nr, (const char *const *)recv->labels);
-    pv_frame_set_axis_labels(&out, 4, "hydraulic", nh, (const char *const *)hyd->labels);
-    for (size_t e = 0; e < out.count; e++)
-        if (!isfinite(o[e])) {
-            pv_meta_set(&out.meta, PV_META_NONFINITE, "-inf: a band without energy");
-            break;
-        }
-    pv_meta_set(&out.meta, "stat.measure", "roughness-levels");
-    pv_meta_set(&out.meta, "stat.units", "dB re 1e-9 m/s, equivalent level over %.6g s", T);
-    pv_meta_set(&out.meta, "rough.spectrum", "%s", pv_get_string(a, "roughness"));
-    pv_meta_set(&out.meta, "rough.grid", "%zu load frequencies, %g-%g Hz", nf, R[0].omega / (2 * M_PI),
-                R[nf - 1].omega / (2 * M_PI));
-    pv_tool_history(&tool, &out);
-    if (pv_get_choice(a, "format") == 0) {
-        printf("# pvrlevels: %s one-third-octave levels, dB re 1e-9 m/s, L_eq over %.4g s; roughness=%s; %zu load "
-               "frequencies %.4g-%.4g Hz at %.4g km/h\n", comp, T, pv_get_string(a, "roughness"), nf,
-               R[0].omega / (2 * M_PI), R[nf - 1].omega / (2 * M_PI), V * 3.6);
-        printf("# f[Hz] f_nominal[Hz]");
-        for (size_t s = 0; s < nser; s++)
-            for (int p = 0; p < nq; p++)
-                printf(" %s@%s@%s[dB]", parts[p], recv->labels[s % nr], hyd->labels[s / nr]);
-        printf("\n");
-        for (int b = 0; b < NB; b++) {
-            printf("%.10g %s", fc[b], nominal[b]);
-            for (size_t s = 0; s < nser; s++)
-                for (int p = 0; p < nq; p++)
-                    printf(" %.6g", o[b + NB * (p + nq * s)]);
-            printf("\n");
-        }
-    } else {
-        pv_tool_refuse_terminal_output(&tool);
-        pv_writer *wr = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
-        if (!wr)
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-        if (pv_write(wr, &out, &err) || pv_writer_close(wr, &err))
-            pv_tool_die(&tool, &err);
-    }
+    levels_frame(&lv, a, &out);
+    if (pv_get_choice(a, "format") == 0)
+        print_levels(&lv, a, comp, &out);
+    else
+        pv_tool_write_one_frame(&tool, &out, (int)pv_get_int(a, "compress"));
     pv_frame_free(&out);
     for (size_t i = 0; i < nf; i++)
-        free(R[i].E);
-    free(R);
-    free(E);
-    free(om);
-    free(wj);
-    free(Es);
-    pv_dyn_run_free(&lay.first);
+        free(lv.R[i].E);
+    free(lv.R);
+    free(lv.E);
+    free(lv.Es);
+    pv_dyn_run_free(&lv.first);
     pv_args_free(a);
     pv_tool_finish(&tool);
 }

@@ -11,6 +11,7 @@
 #include "casemeta.h"
 #include "chainframe.h"
 #include "chainkeys.h"
+#include "limits.h"
 #include "qstream.h"
 #include "tool.h"
 #include "train.h"
@@ -27,10 +28,13 @@ static const pv_param params[] = {
      "the bogie's mass per axle above the primary suspension, kg (0: the suspension ends on a fixed point)"},
     {"contact", PV_P_DOUBLE, "0", PV_U_NONE, 0, 1e12, NULL,
      "contact stiffness per axle, N/m (0: Hertz, two wheels under the static axle load)"},
+    {"load", PV_P_DOUBLE, "", PV_U_FORCE, PV_AXLE_LOAD_PHYSICAL, PV_AXLE_LOAD_MAX, NULL,
+     "the static axle load of the Hertz spring (default: the train's mean; a unit-load train needs it)"},
     {"rigid", PV_P_BOOL, "n", PV_U_NONE, 1, 0, NULL, "rigid contact (no Hertz spring)"},
     {"radius", PV_P_DOUBLE, "0.46", PV_U_LENGTH, 0.2, 1.0, NULL, "wheel radius, for the Hertz stiffness"},
     {"cross", PV_P_BOOL, "y", PV_U_NONE, 1, 0, NULL, "couple the axles through the track (n: each axle alone)"},
     {"receiver", PV_P_STRING, "rail", PV_U_NONE, 1, 0, NULL, "the receiver that is the rail under the wheels"},
+    {"verbose", PV_P_BOOL, "n", PV_U_NONE, 1, 0, NULL, "progress on stderr even when it is not a terminal"},
     {"compress", PV_P_INT, "0", PV_U_NONE, 0, 9, NULL, "deflate level of the frame (0: store)"},
 };
 
@@ -73,50 +77,62 @@ typedef struct {
     const char *recv;
 } taking;
 
+/* The rail's receiver and u_z component of one frame's axes. */
+static void rail_series(const pv_chain_axes *ca, const char *recv, const char *what, int *c, int *r)
+{
+    *c = pv_axis_find_label(&ca->ax[0], "uz");
+    *r = pv_axis_find_label(&ca->ax[1], recv);
+    if (*c < 0)
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s has no component uz", what);
+    if (*r < 0) {
+        char have[300];
+        pv_axis_join(&ca->ax[1], have, sizeof have);
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receiver '%s' (it has: %s): name the rail with receiver=",
+                     what, recv, have);
+    }
+}
+
+/* The first frame fixes the line's speed, load frequency and cases. */
+static void start_line(rail_line *L, pv_frame *f, const pv_chain_axes *ca, const pv_qframe *qf, double V, double om,
+                       const char *what)
+{
+    L->nq = qf->count;
+    L->V = V;
+    L->omega = om;
+    if (!(qf->dq > 0))
+        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: the q grid is not uniform (no q.dq)", what);
+    if (om == 0)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%s: load.omega = 0 (a constant load): the dynamic forces need "
+                     "pvkernel f0 != 0", what);
+    L->nh = ca->ax[2].n;
+    L->hyd = pv_tool_alloc(&tool, L->nh, sizeof *L->hyd);
+    for (size_t h = 0; h < L->nh; h++)
+        L->hyd[h] = pv_tool_strdup(&tool, ca->ax[2].labels[h]);
+    L->q = pv_tool_alloc(&tool, (size_t)L->nq, sizeof *L->q);
+    L->H = pv_tool_alloc(&tool, (size_t)L->nq * L->nh, sizeof *L->H);
+    L->first = *f; /* kept for its case metadata; the caller's frame is emptied */
+    memset(f, 0, sizeof *f);
+}
+
 /* One q frame of the coupled stream (pv_q_stream_read has checked its kind and q). */
-static int take_frame(pv_frame *f, const char *what, const pv_qframe *q, void *ctx, pv_err *e)
+static int take_frame(pv_frame *f, const char *what, const pv_qframe *qf, void *ctx, pv_err *e)
 {
     rail_line *L = ((taking *)ctx)->L;
-    const char *recv = ((taking *)ctx)->recv;
-    pv_qframe qf = *q;
     if (f->dtype != PV_C128)
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: coupled frames are complex128", what);
-    if (qf.half)
+    if (qf->half)
         pv_tool_fail(&tool, PV_ERR_USAGE, "%s holds q > 0 only (a constant load, f0 = 0): the dynamic forces "
                      "need a harmonic load f0 != 0", what);
     pv_chain_axes ca;
     if (pv_chain_axes_get(f, in_axes, what, &ca, e))
         pv_tool_die(&tool, e);
-    int c = pv_axis_find_label(&ca.ax[0], "uz"), r = pv_axis_find_label(&ca.ax[1], recv);
-    if (c < 0)
-        pv_tool_fail(&tool, PV_ERR_FORMAT, "%s has no component uz", what);
-    if (r < 0) {
-        char have[300];
-        pv_axis_join(&ca.ax[1], have, sizeof have);
-        pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receiver '%s' (it has: %s): name the rail with receiver=",
-                     what, recv, have);
-    }
+    int c, r;
+    rail_series(&ca, ((taking *)ctx)->recv, what, &c, &r);
     double V, om;
     if (pv_meta_get_double(&f->meta, PV_KEY_LOAD_SPEED, &V) || pv_meta_get_double(&f->meta, PV_KEY_LOAD_OMEGA, &om))
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s lacks load.speed or load.omega", what);
     if (!L->q) {
-        L->nq = qf.count;
-        L->V = V;
-        L->omega = om;
-        L->dq = qf.dq;
-        if (!(L->dq > 0))
-            pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: the q grid is not uniform (no q.dq)", what);
-        if (om == 0)
-            pv_tool_fail(&tool, PV_ERR_USAGE, "%s: load.omega = 0 (a constant load): the dynamic forces need "
-                         "pvkernel f0 != 0", what);
-        L->nh = ca.ax[2].n;
-        L->hyd = pv_tool_alloc(&tool, L->nh, sizeof *L->hyd);
-        for (size_t h = 0; h < L->nh; h++)
-            L->hyd[h] = pv_tool_strdup(&tool, ca.ax[2].labels[h]);
-        L->q = pv_tool_alloc(&tool, (size_t)L->nq, sizeof *L->q);
-        L->H = pv_tool_alloc(&tool, (size_t)L->nq * L->nh, sizeof *L->H);
-        L->first = *f; /* kept for its case metadata; the caller's frame is emptied */
-        memset(f, 0, sizeof *f);
+        start_line(L, f, &ca, qf, V, om, what);
         f = &L->first;
     } else if (!pv_same_number(om, L->omega, 1e-12) || !pv_same_number(V, L->V, 1e-12) || ca.ax[2].n != L->nh) {
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: load.omega, load.speed or the hydraulic cases changed within the "
@@ -125,29 +141,149 @@ static int take_frame(pv_frame *f, const char *what, const pv_qframe *q, void *c
     const double complex *d = f->data;
     size_t nc = ca.ax[0].n, nr = ca.ax[1].n;
     for (size_t h = 0; h < L->nh; h++)
-        L->H[(size_t)qf.index + (size_t)L->nq * h] = d[(size_t)c + nc * ((size_t)r + nr * h)];
-    L->q[qf.index] = qf.q;
+        L->H[(size_t)qf->index + (size_t)L->nq * h] = d[(size_t)c + nc * ((size_t)r + nr * h)];
+    L->q[qf->index] = qf->q;
     pv_chain_axes_free(&ca);
     return 0;
 }
 
-/* A_kl = (1/2pi) sum_n H(q_n) exp(-i q_n (pos_k - pos_l)) dq for one case. */
-static void receptances(const rail_line *L, size_t h, const pv_train *t, int cross, double complex *A)
+/* The wheel: the train preset's (vehicle=auto) or the command line's. */
+static void read_vehicle(const pv_args *a, pv_vehicle *veh, const char **vsource)
 {
-    size_t n = t->n;
-    const double complex *H = L->H + (size_t)L->nq * h;
-    for (size_t k = 0; k < n; k++)
-        for (size_t l = 0; l < n; l++) {
-            if (!cross && k != l) {
-                A[k + n * l] = 0;
-                continue;
-            }
-            double xi = t->ax[k].pos - t->ax[l].pos;
-            double complex s = 0;
-            for (long i = 0; i < L->nq; i++)
-                s += H[i] * cexp(-I * L->q[i] * xi);
-            A[k + n * l] = s * L->dq / (2 * M_PI);
+    *veh = (pv_vehicle){pv_get_double(a, "unsprung"), pv_get_double(a, "k1"), pv_get_double(a, "c1"),
+                        pv_get_double(a, "bogie"), pv_get_double(a, "contact")};
+    *vsource = "custom (the command line)";
+    const char *vname = pv_get_string(a, "vehicle"), *train = pv_get_string(a, "train");
+    int custom_keys = pv_is_set(a, "unsprung") || pv_is_set(a, "k1") || pv_is_set(a, "c1") || pv_is_set(a, "bogie");
+    if (!strcmp(vname, "auto")) {
+        pv_vehicle p;
+        if (pv_vehicle_preset(train, &p, vsource) == 0) {
+            if (custom_keys)
+                pv_tool_fail(&tool, PV_ERR_USAGE, "unsprung=, k1=, c1=, bogie= change the wheel: give vehicle=custom "
+                             "(the train %s has its own, docs/TRAINS.md)", train);
+            p.kH = veh->kH;
+            *veh = p;
+        } else if (!custom_keys) {
+            pv_tool_fail(&tool, PV_ERR_USAGE, "the train %s has no vehicle preset: give vehicle=custom with unsprung= "
+                         "(and k1=, c1=, bogie=)", train);
         }
+    } else if (strcmp(vname, "custom")) {
+        pv_tool_fail(&tool, PV_ERR_USAGE, "vehicle=%s: auto or custom", vname);
+    }
+    if (veh->k1 == 0 && (veh->c1 > 0 || veh->bogie > 0))
+        pv_tool_fail(&tool, PV_ERR_USAGE, "c1= and bogie= need a primary suspension k1= > 0");
+    if (pv_get_bool(a, "rigid") && pv_is_set(a, "contact"))
+        pv_tool_fail(&tool, PV_ERR_USAGE, "rigid=y and contact= contradict each other");
+}
+
+/* The contact spring: contact=, rigid, or Hertz under a physical static axle
+ * load (load=, else the train's mean): k_H follows P^(1/3), so a unit-load
+ * train (single: 1 N) would make it 53 times too soft at 152 kN. */
+static void contact_stiffness(const pv_args *a, const pv_train *train, pv_vehicle *veh)
+{
+    if (pv_get_bool(a, "rigid")) {
+        veh->kH = 0;
+        return;
+    }
+    if (veh->kH > 0)
+        return;
+    if (pv_is_set(a, "load") && pv_is_set(a, "contact"))
+        pv_tool_fail(&tool, PV_ERR_USAGE, "load= sets the Hertz spring that contact= replaces: give one");
+    double P = pv_is_set(a, "load") ? pv_get_double(a, "load") : pv_train_total_load(train) / (double)train->n;
+    if (!(P >= PV_AXLE_LOAD_PHYSICAL))
+        pv_tool_fail(&tool, PV_ERR_USAGE, "the train %s carries %g N per axle, a unit load: the Hertz contact "
+                     "stiffness follows the static axle load; give load= (e.g. load=152kN), contact= (N/m) or "
+                     "rigid=y", train->name, P);
+    veh->kH = 2 * pv_hertz_stiffness(0.5 * P, pv_get_double(a, "radius")); /* two wheels, each under P/2 */
+}
+
+/* The axles' forces per case into out (quantity F_re, F_im, F_abs x axle x
+ * hydraulic) and the point receptance A_00 per case into point. */
+static void solve_forces(const rail_line *L, const pv_train *t, const pv_vehicle *veh, int cross, int verbose,
+                         pv_frame *out, double complex *point)
+{
+    pv_err err = {0};
+    size_t n = t->n, nh = L->nh;
+    double complex *A = pv_tool_alloc(&tool, n * n, sizeof *A), *r = pv_tool_alloc(&tool, n, sizeof *r);
+    double complex *F = pv_tool_alloc(&tool, n, sizeof *F);
+    double *pos = pv_tool_alloc(&tool, n, sizeof *pos);
+    for (size_t i = 0; i < n; i++) {
+        pos[i] = t->ax[i].pos;
+        r[i] = cexp(I * L->omega * pos[i] / L->V);
+    }
+    if (pv_frame_init(out, PV_KIND_STAT, PV_F64, 3 * n * nh, &err))
+        pv_tool_die(&tool, &err);
+    for (size_t h = 0; h < nh; h++) {
+        for (size_t k = 0; k < n; k++) {
+            pv_receptance_row(k, n, pos, cross, L->nq, L->q[0], L->dq, L->H + (size_t)L->nq * h, A);
+            pv_tool_progress(&tool, verbose, h * n + k + 1, nh * n);
+        }
+        point[h] = A[0];
+        if (pv_wheelrail_forces(n, A, veh, L->omega, r, F, &err))
+            pv_tool_die(&tool, &err);
+        for (size_t i = 0; i < n; i++) {
+            double *d = (double *)out->data + 3 * (i + n * h);
+            d[0] = creal(F[i]);
+            d[1] = cimag(F[i]);
+            d[2] = cabs(F[i]);
+        }
+    }
+    free(A);
+    free(r);
+    free(F);
+    free(pos);
+}
+
+/* The forces frame's axes and metadata: the coupled stream's case, the train, the wheel. */
+static void forces_meta(pv_frame *out, const rail_line *L, const pv_train *t, const pv_vehicle *veh, int cross,
+                        const char *vsource, const double complex *point)
+{
+    size_t n = t->n, nh = L->nh;
+    static const char *const qs[] = {"F_re", "F_im", "F_abs"};
+    pv_frame_set_axis_labels(out, 1, "quantity", 3, qs);
+    char **ax = pv_tool_alloc(&tool, n, sizeof *ax), *buf = pv_tool_alloc(&tool, n, 24);
+    for (size_t i = 0; i < n; i++)
+        snprintf(ax[i] = buf + 24 * i, 24, "a%zu", i);
+    pv_frame_set_axis_labels(out, 2, "axle", n, (const char *const *)ax);
+    pv_frame_set_axis_labels(out, 3, "hydraulic", nh, (const char *const *)L->hyd);
+    static const char *const drop[] = {"q", "omega", "q.index", "q.shard", "q.count", "q.dq", "units", "part", NULL};
+    if (pv_meta_copy_case(&out->meta, &L->first.meta, drop, 1))
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    double *pr = pv_tool_alloc(&tool, 2 * nh, sizeof *pr), *pos = pv_tool_alloc(&tool, n, sizeof *pos);
+    for (size_t h = 0; h < nh; h++) {
+        pr[h] = creal(point[h]);
+        pr[nh + h] = cimag(point[h]);
+    }
+    for (size_t i = 0; i < n; i++)
+        pos[i] = t->ax[i].pos;
+    pv_meta_put_list(&out->meta, "rough.receptance_re", pr, nh);
+    pv_meta_put_list(&out->meta, "rough.receptance_im", pr + nh, nh);
+    pv_meta_put_list(&out->meta, "train.positions", pos, n);
+    pv_meta_set(&out->meta, "train.name", "%s", t->name);
+    pv_meta_set(&out->meta, "train.axles", "%zu", n);
+    pv_meta_set(&out->meta, "rough.vehicle", "unsprung=%.17g k1=%.17g c1=%.17g bogie=%.17g contact=%.17g",
+                veh->unsprung, veh->k1, veh->c1, veh->bogie, veh->kH);
+    pv_meta_set(&out->meta, "rough.cross", "%s", cross ? "y" : "n");
+    pv_meta_set(&out->meta, "rough.vehicle.source", "%s", vsource);
+    pv_meta_set(&out->meta, "rough.definition",
+                "F: contact force (compression) per m of roughness exp(-i Omega x / V), time exp(-i Omega t); "
+                "receptance: the rail's A_00 (m/N)");
+    pv_meta_set(&out->meta, "stat.measure", "forces");
+    pv_meta_set(&out->meta, "stat.units", "N per m of roughness amplitude");
+    free(ax);
+    free(buf);
+    free(pr);
+    free(pos);
+}
+
+static void free_line(rail_line *L)
+{
+    pv_frame_free(&L->first);
+    for (size_t h = 0; h < L->nh; h++)
+        free(L->hyd[h]);
+    free(L->hyd);
+    free(L->q);
+    free(L->H);
 }
 
 int main(int argc, char **argv)
@@ -157,125 +293,34 @@ int main(int argc, char **argv)
     pv_train train;
     if (pv_train_get(pv_get_string(a, "train"), &train, &err))
         pv_tool_die(&tool, &err);
-    pv_vehicle veh = {pv_get_double(a, "unsprung"), pv_get_double(a, "k1"), pv_get_double(a, "c1"),
-                      pv_get_double(a, "bogie"), pv_get_double(a, "contact")};
-    const char *vsource = "custom (the command line)", *vname = pv_get_string(a, "vehicle");
-    int custom_keys = pv_is_set(a, "unsprung") || pv_is_set(a, "k1") || pv_is_set(a, "c1") || pv_is_set(a, "bogie");
-    if (!strcmp(vname, "auto")) {
-        pv_vehicle p;
-        if (pv_vehicle_preset(pv_get_string(a, "train"), &p, &vsource) == 0) {
-            if (custom_keys)
-                pv_tool_fail(&tool, PV_ERR_USAGE, "unsprung=, k1=, c1=, bogie= change the wheel: give vehicle=custom "
-                             "(the train %s has its own, docs/TRAINS.md)", pv_get_string(a, "train"));
-            p.kH = veh.kH;
-            veh = p;
-        } else if (!custom_keys) {
-            pv_tool_fail(&tool, PV_ERR_USAGE, "the train %s has no vehicle preset: give vehicle=custom with unsprung= "
-                         "(and k1=, c1=, bogie=)", pv_get_string(a, "train"));
-        }
-    } else if (strcmp(vname, "custom")) {
-        pv_tool_fail(&tool, PV_ERR_USAGE, "vehicle=%s: auto or custom", vname);
-    }
-    if (veh.k1 == 0 && (veh.c1 > 0 || veh.bogie > 0))
-        pv_tool_fail(&tool, PV_ERR_USAGE, "c1= and bogie= need a primary suspension k1= > 0");
-    int rigid = pv_get_bool(a, "rigid"), cross = pv_get_bool(a, "cross");
-    if (rigid && pv_is_set(a, "contact"))
-        pv_tool_fail(&tool, PV_ERR_USAGE, "rigid=y and contact= contradict each other");
-
+    int cross = pv_get_bool(a, "cross");
+    if (cross && train.n > PV_ROUGH_AXLES_MAX)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "the train %s has %zu axles: pvrough couples at most %d through the track "
+                     "(a dense system that grows as the cube; cross=n takes each axle alone)", train.name, train.n,
+                     PV_ROUGH_AXLES_MAX);
+    pv_vehicle veh;
+    const char *vsource;
+    read_vehicle(a, &veh, &vsource);
+    contact_stiffness(a, &train, &veh);
     const char *name;
     FILE *fp;
-    pv_reader *rd = pv_tool_open_reader(&tool, pv_args_nfiles(a) ? pv_args_file(a, 0) : NULL, &name, &fp);
+    pv_reader *rd = pv_tool_open_input_reader(&tool, a, &name, &fp);
     rail_line L;
     memset(&L, 0, sizeof L);
     taking tk = {&L, pv_get_string(a, "receiver")};
-    if (pv_q_stream_read(rd, name, PV_KIND_COUPLED, tool.name, take_frame, &tk, &err))
+    if (pv_q_stream_read(rd, name, PV_KIND_COUPLED, tool.name, take_frame, &tk, &L.dq, &err))
         pv_tool_die(&tool, &err);
     pv_tool_close_reader(rd, fp);
-
-    /* the Hertz spring of two wheels, each under half the static axle load */
-    if (!rigid && veh.kH == 0) {
-        double P = 0.5 * pv_train_total_load(&train) / (double)train.n;
-        veh.kH = 2 * pv_hertz_stiffness(P, pv_get_double(a, "radius"));
-    }
-    if (rigid)
-        veh.kH = 0;
-    size_t n = train.n, nh = L.nh;
-    double complex *A = pv_tool_alloc(&tool, n * n, sizeof *A), *r = pv_tool_alloc(&tool, n, sizeof *r);
-    double complex *F = pv_tool_alloc(&tool, n, sizeof *F), *point = pv_tool_alloc(&tool, nh, sizeof *point);
+    double complex *point = pv_tool_alloc(&tool, L.nh, sizeof *point);
     pv_frame out;
-    if (pv_frame_init(&out, PV_KIND_STAT, PV_F64, 3 * n * nh, &err))
-        pv_tool_die(&tool, &err);
-    for (size_t i = 0; i < n; i++)
-        r[i] = cexp(I * L.omega * train.ax[i].pos / L.V);
-    for (size_t h = 0; h < nh; h++) {
-        receptances(&L, h, &train, cross, A);
-        point[h] = A[0];
-        if (pv_wheelrail_forces(n, A, &veh, L.omega, r, F, &err))
-            pv_tool_die(&tool, &err);
-        for (size_t i = 0; i < n; i++) {
-            double *d = (double *)out.data + 3 * (i + n * h);
-            d[0] = creal(F[i]);
-            d[1] = cimag(F[i]);
-            d[2] = cabs(F[i]);
-        }
-    }
-    static const char *const qs[] = {"F_re", "F_im", "F_abs"};
-    pv_frame_set_axis_labels(&out, 1, "quantity", 3, qs);
-    char **ax = pv_tool_alloc(&tool, n, sizeof *ax);
-    char *buf = pv_tool_alloc(&tool, n, 24);
-    for (size_t i = 0; i < n; i++) {
-        ax[i] = buf + 24 * i;
-        snprintf(ax[i], 24, "a%zu", i);
-    }
-    pv_frame_set_axis_labels(&out, 2, "axle", n, (const char *const *)ax);
-    pv_frame_set_axis_labels(&out, 3, "hydraulic", nh, (const char *const *)L.hyd);
-    static const char *const drop[] = {"q", "omega", "q.index", "q.shard", "q.count", "q.dq", "units", "part", NULL};
-    if (pv_meta_copy_case(&out.meta, &L.first.meta, drop, 1))
-        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-    double *pr = pv_tool_alloc(&tool, 2 * nh, sizeof *pr), *pos = pv_tool_alloc(&tool, n, sizeof *pos);
-    for (size_t h = 0; h < nh; h++) {
-        pr[h] = creal(point[h]);
-        pr[nh + h] = cimag(point[h]);
-    }
-    for (size_t i = 0; i < n; i++)
-        pos[i] = train.ax[i].pos;
-    pv_meta_put_list(&out.meta, "rough.receptance_re", pr, nh);
-    pv_meta_put_list(&out.meta, "rough.receptance_im", pr + nh, nh);
-    pv_meta_put_list(&out.meta, "train.positions", pos, n);
-    pv_meta_set(&out.meta, "train.name", "%s", train.name);
-    pv_meta_set(&out.meta, "train.axles", "%zu", n);
-    pv_meta_set(&out.meta, "rough.vehicle", "unsprung=%.17g k1=%.17g c1=%.17g bogie=%.17g contact=%.17g", veh.unsprung,
-                veh.k1, veh.c1, veh.bogie, veh.kH);
-    pv_meta_set(&out.meta, "rough.cross", "%s", cross ? "y" : "n");
-    pv_meta_set(&out.meta, "rough.vehicle.source", "%s", vsource);
-    pv_meta_set(&out.meta, "rough.definition",
-                "F: contact force (compression) per m of roughness exp(-i Omega x / V), time exp(-i Omega t); "
-                "receptance: the rail's A_00 (m/N)");
-    pv_meta_set(&out.meta, "stat.measure", "forces");
-    pv_meta_set(&out.meta, "stat.units", "N per m of roughness amplitude");
+    solve_forces(&L, &train, &veh, cross, pv_get_bool(a, "verbose") ? 1 : 0, &out, point);
+    forces_meta(&out, &L, &train, &veh, cross, vsource, point);
     pv_tool_history(&tool, &out);
     pv_case_stamp(&out.meta);
-    pv_tool_refuse_terminal_output(&tool);
-    pv_writer *wr = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
-    if (!wr)
-        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-    if (pv_write(wr, &out, &err) || pv_writer_close(wr, &err))
-        pv_tool_die(&tool, &err);
+    pv_tool_write_one_frame(&tool, &out, (int)pv_get_int(a, "compress"));
     pv_frame_free(&out);
-    pv_frame_free(&L.first);
-    for (size_t h = 0; h < nh; h++)
-        free(L.hyd[h]);
-    free(L.hyd);
-    free(L.q);
-    free(L.H);
-    free(A);
-    free(r);
-    free(F);
+    free_line(&L);
     free(point);
-    free(ax);
-    free(buf);
-    free(pr);
-    free(pos);
     pv_train_free(&train);
     pv_args_free(a);
     pv_tool_finish(&tool);

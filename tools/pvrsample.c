@@ -107,7 +107,7 @@ static double phase(uint64_t seed, uint64_t r, uint64_t j)
 
 static int by_omega(const void *a, const void *b)
 {
-    double x = ((const pv_dyn_run *)a)->omega, y = ((const pv_dyn_run *)b)->omega;
+    double x = (*(const pv_dyn_run *const *)a)->omega, y = (*(const pv_dyn_run *const *)b)->omega;
     return x < y ? -1 : x > y;
 }
 
@@ -121,70 +121,172 @@ static size_t gcd(size_t a, size_t b)
     return a;
 }
 
-int main(int argc, char **argv)
+#define PV_SAMPLES_MAX ((size_t)1 << 26)
+
+/* The grid: every input kept (each realisation sums them all), sorted by omega. */
+typedef struct {
+    size_t nf;
+    pv_dyn_run first;  /* input 0 */
+    pv_dyn_run **R;    /* by omega; R[j] == &first for input 0 */
+    double V, dq, T, t0;
+    size_t N;          /* samples per history */
+    double *om, *wj;   /* load frequencies and their weights */
+} grid;
+
+static int keep_run(pv_dyn_run *D, size_t j, void *ctx, pv_err *err)
 {
-    pv_args *a = pv_tool_start(&tool, argc, argv);
+    grid *g = ctx;
+    if (j && !pv_same_number(D->dq, g->first.dq, 1e-9))
+        return pv_fail(err, PV_ERR_USAGE, "%s: q.dq=%g where the first input has %g: the same window= for every "
+                       "load frequency, please", D->name, D->dq, g->first.dq);
+    if (j == 0) {
+        g->R[0] = D;
+        return 0;
+    }
+    g->R[j] = pv_tool_alloc(&tool, 1, sizeof *g->R[j]);
+    *g->R[j] = *D;
+    memset(D, 0, sizeof *D);
+    return 0;
+}
+
+/* One time grid: N a multiple of every nq, with 8 samples per period of the
+ * highest receiver frequency max_j (|Omega_j| + max |q| V), N bounded before
+ * it is formed (a window from a tiny dq would need more than 2^64). */
+static void time_grid(grid *g, int align_train)
+{
+    double wmax = 0;
+    size_t L = 1;
+    for (size_t j = 0; j < g->nf; j++) {
+        wmax = fmax(wmax, fabs(g->R[j]->omega) + 0.5 * (double)g->R[j]->nq * g->dq * g->V);
+        size_t n = (size_t)g->R[j]->nq;
+        L = L / gcd(L, n) * n;
+        if (L > PV_SAMPLES_MAX)
+            pv_tool_fail(&tool, PV_ERR_USAGE, "the inputs' q counts have no common multiple below 2^26: give every "
+                         "load frequency a power-of-two nq");
+    }
+    double need = 8 * wmax / (2 * M_PI) * g->T; /* samples in the window */
+    if (!(need <= (double)PV_SAMPLES_MAX))
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%.3g samples per history: too many (window %g s, %g Hz)", need, g->T,
+                     wmax / (2 * M_PI));
+    size_t N = L;
+    while ((double)N < need)
+        N *= 2;
+    if (N > PV_SAMPLES_MAX)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%zu samples per history: too many (window %g s, %g Hz)", N, g->T,
+                     wmax / (2 * M_PI));
+    g->N = N;
+    g->t0 = align_train ? g->R[0]->length / (2 * g->V) - g->T / 2 : -g->T / 2;
+}
+
+/* Reads and checks the grid, its weights and its time grid. */
+static void read_grid(const pv_args *a, grid *g)
+{
     pv_err err = {0};
     pv_roughness rough;
     if (pv_roughness_get(pv_get_string(a, "roughness"), &rough, &err))
         pv_tool_die(&tool, &err);
-    size_t nf = pv_args_nfiles(a);
+    size_t nf = g->nf = pv_args_nfiles(a);
     if (nf < 2)
         pv_tool_fail(&tool, PV_ERR_USAGE, "give the loaded streams of the frequency grid as files (at least two)");
     pv_tool_refuse_terminal_output(&tool);
-    pv_dyn_run *R = pv_tool_alloc(&tool, nf, sizeof *R);
-    for (size_t i = 0; i < nf; i++) {
-        const char *name;
-        FILE *fp;
-        pv_reader *rd = pv_tool_open_reader(&tool, pv_args_file(a, i), &name, &fp);
-        if (pv_dyn_run_read(rd, name, tool.name, &R[i], &err))
-            pv_tool_die(&tool, &err);
-        pv_tool_close_reader(rd, fp);
-        if (i && pv_dyn_run_same_layout(&R[0], &R[i], name, &err))
-            pv_tool_die(&tool, &err);
-        if (!(R[i].dq > 0))
-            pv_tool_fail(&tool, PV_ERR_USAGE, "%s holds an explicit q list: a uniform grid (q.dq) is needed", name);
-        if (i && !pv_same_number(R[i].dq, R[0].dq, 1e-9))
-            pv_tool_fail(&tool, PV_ERR_USAGE, "%s: q.dq=%g where the first input has %g: the same window= for "
-                         "every load frequency, please", name, R[i].dq, R[0].dq);
-    }
-    qsort(R, nf, sizeof *R, by_omega);
-    double V = R[0].V, dq = R[0].dq, T = 2 * M_PI / (dq * V);
-    double *om = pv_tool_alloc(&tool, nf, sizeof *om), *wj = pv_tool_alloc(&tool, nf, sizeof *wj);
-    for (size_t j = 0; j < nf; j++)
-        om[j] = R[j].omega;
-    if (pv_roughness_grid_weights(&rough, pv_get_string(a, "roughness"), om, nf, V, pv_get_double(a, "patch"), wj,
-                                  &err))
+    const char **paths = pv_tool_alloc(&tool, nf, sizeof *paths);
+    for (size_t i = 0; i < nf; i++)
+        paths[i] = pv_args_file(a, i);
+    g->R = pv_tool_alloc(&tool, nf, sizeof *g->R);
+    if (pv_dyn_grid_read(paths, nf, tool.name, &g->first, keep_run, g, &err))
         pv_tool_die(&tool, &err);
-    /* one time grid: N a multiple of every nq, with 8 samples per period of the
-     * highest receiver frequency max_j (|Omega_j| + max |q| V) */
-    double wmax = 0;
-    size_t L = 1;
-    for (size_t j = 0; j < nf; j++) {
-        wmax = fmax(wmax, fabs(R[j].omega) + 0.5 * (double)R[j].nq * dq * V);
-        size_t n = (size_t)R[j].nq;
-        L = L / gcd(L, n) * n;
-        if (L > ((size_t)1 << 26))
-            pv_tool_fail(&tool, PV_ERR_USAGE, "the inputs' q counts have no common multiple below 2^26: give every "
-                         "load frequency a power-of-two nq");
-    }
-    double need = 8 * wmax / (2 * M_PI) * T; /* samples in the window */
-    size_t N = L;
-    while ((double)N < need)
-        N *= 2;
-    if (N > ((size_t)1 << 26))
-        pv_tool_fail(&tool, PV_ERR_USAGE, "%zu samples per history: too many (window %g s, %g Hz)", N, T,
-                     wmax / (2 * M_PI));
-    double t0 = pv_get_choice(a, "align") == 1 ? R[0].length / (2 * V) - T / 2 : -T / 2;
-
-    outcomp oc[16];
-    size_t noc = parse_components(pv_get_string(a, "components"), &R[0].ca.ax[0], oc, 16);
-    size_t nr = R[0].ca.ax[1].n, nh = R[0].ca.ax[2].n, nser = noc * nr * nh;
-    pv_ifft **P = pv_tool_alloc(&tool, nf, sizeof *P);
+    free(paths);
+    qsort(g->R, nf, sizeof *g->R, by_omega);
+    g->V = g->R[0]->V;
+    g->dq = g->R[0]->dq;
+    g->T = 2 * M_PI / (g->dq * g->V);
+    g->om = pv_tool_alloc(&tool, nf, sizeof *g->om);
+    g->wj = pv_tool_alloc(&tool, nf, sizeof *g->wj);
     for (size_t j = 0; j < nf; j++)
-        if (!(P[j] = pv_ifft_new((size_t)R[j].nq, N / (size_t)R[j].nq, R[j].q[0], dq, V, t0, &err)))
+        g->om[j] = g->R[j]->omega;
+    if (pv_roughness_grid_weights(&rough, pv_get_string(a, "roughness"), g->om, nf, g->V, pv_get_double(a, "patch"),
+                                  g->wj, &err))
+        pv_tool_die(&tool, &err);
+    time_grid(g, pv_get_choice(a, "align") == 1);
+}
+
+/* Realisation r: u = sum_j A_j Re(exp(-i phi_j) c_j(t)) per series. c_j(t) is
+ * transformed again for each realisation: keeping every one (load frequencies
+ * x series x N) would make memory grow with the grid, where this holds one
+ * output frame. */
+static void realise(const grid *g, pv_ifft **P, const outcomp *oc, size_t noc, uint64_t seed, long r, double *u,
+                    double complex *c)
+{
+    size_t N = g->N, nr = g->R[0]->ca.ax[1].n, nh = g->R[0]->ca.ax[2].n;
+    memset(u, 0, N * noc * nr * nh * sizeof *u);
+    for (size_t j = 0; j < g->nf; j++) {
+        double Aj = sqrt(2 * g->wj[j]);
+        double complex e = Aj * cexp(-I * phase(seed, (uint64_t)r, j));
+        for (size_t h = 0; h < nh; h++)
+            for (size_t ir = 0; ir < nr; ir++)
+                for (size_t k = 0; k < noc; k++) {
+                    const double complex *Lj = pv_dyn_run_series(g->R[j], (size_t)oc[k].src, ir, h);
+                    pv_ifft_apply(P[j], Lj, g->R[j]->nval, g->R[j]->omega, oc[k].deriv, c);
+                    double *x = u + N * (k + noc * (ir + nr * h));
+                    for (size_t i = 0; i < N; i++)
+                        x[i] += creal(e * c[i]);
+                }
+    }
+}
+
+/* The history frame's axes and metadata. */
+static void sample_meta(pv_frame *out, const grid *g, const pv_args *a, const char *const *names, size_t noc, long r,
+                        uint64_t seed)
+{
+    static const char *const drop[] = {"q", "omega", "q.index", "q.shard", "units", "part", "load.omega", NULL};
+    if (pv_meta_copy_case(&out->meta, &g->R[0]->first.meta, drop, 1))
+        pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+    const pv_chain_axes *ca = &g->R[0]->ca;
+    pv_frame_set_axis(out, 1, "t", g->N, g->t0, g->T / (double)g->N, "s");
+    pv_frame_set_axis_labels(out, 2, "component", noc, names);
+    pv_frame_set_axis_labels(out, 3, "receiver", ca->ax[1].n, (const char *const *)ca->ax[1].labels);
+    pv_frame_set_axis_labels(out, 4, "hydraulic", ca->ax[2].n, (const char *const *)ca->ax[2].labels);
+    pv_meta_set(&out->meta, "units", "ux uy uz: m, vx vy vz: m/s, ax ay az: m/s^2, pf: Pa");
+    pv_meta_set(&out->meta, "rough.spectrum", "%s", pv_get_string(a, "roughness"));
+    pv_meta_set(&out->meta, "rough.grid", "%zu load frequencies, %g-%g Hz", g->nf, g->om[0] / (2 * M_PI),
+                g->om[g->nf - 1] / (2 * M_PI));
+    pv_meta_set(&out->meta, "rough.realisation", "%ld", r);
+    pv_meta_set(&out->meta, "rough.seed", "%llu", (unsigned long long)seed);
+    pv_meta_set(&out->meta, "ifft.window", "%.17g", g->T);
+    pv_meta_set(&out->meta, "ifft.t0", "%.17g", g->t0);
+    pv_meta_set(&out->meta, "ifft.real_part", "the dynamic part only: sum_j A_j Re(exp(-i phi_j) c_j(t))");
+    pv_tool_history(&tool, out);
+    pv_case_stamp(&out->meta);
+}
+
+static void free_grid(grid *g)
+{
+    for (size_t j = 0; j < g->nf; j++)
+        if (g->R[j] != &g->first) {
+            pv_dyn_run_free(g->R[j]);
+            free(g->R[j]);
+        }
+    pv_dyn_run_free(&g->first);
+    free(g->R);
+    free(g->om);
+    free(g->wj);
+}
+
+int main(int argc, char **argv)
+{
+    pv_args *a = pv_tool_start(&tool, argc, argv);
+    pv_err err = {0};
+    grid g;
+    memset(&g, 0, sizeof g);
+    read_grid(a, &g);
+    outcomp oc[16];
+    size_t noc = parse_components(pv_get_string(a, "components"), &g.R[0]->ca.ax[0], oc, 16);
+    size_t nser = noc * g.R[0]->ca.ax[1].n * g.R[0]->ca.ax[2].n;
+    pv_ifft **P = pv_tool_alloc(&tool, g.nf, sizeof *P);
+    for (size_t j = 0; j < g.nf; j++)
+        if (!(P[j] = pv_ifft_new((size_t)g.R[j]->nq, g.N / (size_t)g.R[j]->nq, g.R[j]->q[0], g.dq, g.V, g.t0, &err)))
             pv_tool_die(&tool, &err);
-    double complex *c = pv_tool_alloc(&tool, N, sizeof *c);
+    double complex *c = pv_tool_alloc(&tool, g.N, sizeof *c);
     pv_writer *wr = pv_writer_new(stdout, "<stdout>", (int)pv_get_int(a, "compress"));
     if (!wr)
         pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
@@ -195,44 +297,10 @@ int main(int argc, char **argv)
         names[i] = oc[i].name;
     for (long r = 0; r < nreal; r++) {
         pv_frame out;
-        if (pv_frame_init(&out, PV_KIND_HISTORY, PV_F64, (uint64_t)N * nser, &err))
+        if (pv_frame_init(&out, PV_KIND_HISTORY, PV_F64, (uint64_t)g.N * nser, &err))
             pv_tool_die(&tool, &err);
-        double *u = out.data;
-        memset(u, 0, N * nser * sizeof *u);
-        /* c_j(t) is transformed again for each realisation: keeping every one
-         * (load frequencies x series x N) would make memory grow with the
-         * grid, where this holds one output frame */
-        for (size_t j = 0; j < nf; j++) {
-            double Aj = sqrt(2 * wj[j]);
-            double complex e = Aj * cexp(-I * phase(seed, (uint64_t)r, j));
-            for (size_t h = 0; h < nh; h++)
-                for (size_t ir = 0; ir < nr; ir++)
-                    for (size_t k = 0; k < noc; k++) {
-                        const double complex *Lj = pv_dyn_run_series(&R[j], (size_t)oc[k].src, ir, h);
-                        pv_ifft_apply(P[j], Lj, R[j].nval, R[j].omega, oc[k].deriv, c);
-                        double *x = u + N * (k + noc * (ir + nr * h));
-                        for (size_t i = 0; i < N; i++)
-                            x[i] += creal(e * c[i]);
-                    }
-        }
-        static const char *const drop[] = {"q", "omega", "q.index", "q.shard", "units", "part", "load.omega", NULL};
-        if (pv_meta_copy_case(&out.meta, &R[0].first.meta, drop, 1))
-            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
-        pv_frame_set_axis(&out, 1, "t", N, t0, T / (double)N, "s");
-        pv_frame_set_axis_labels(&out, 2, "component", noc, names);
-        pv_frame_set_axis_labels(&out, 3, "receiver", nr, (const char *const *)R[0].ca.ax[1].labels);
-        pv_frame_set_axis_labels(&out, 4, "hydraulic", nh, (const char *const *)R[0].ca.ax[2].labels);
-        pv_meta_set(&out.meta, "units", "ux uy uz: m, vx vy vz: m/s, ax ay az: m/s^2, pf: Pa");
-        pv_meta_set(&out.meta, "rough.spectrum", "%s", pv_get_string(a, "roughness"));
-        pv_meta_set(&out.meta, "rough.grid", "%zu load frequencies, %g-%g Hz", nf, om[0] / (2 * M_PI),
-                    om[nf - 1] / (2 * M_PI));
-        pv_meta_set(&out.meta, "rough.realisation", "%ld", r);
-        pv_meta_set(&out.meta, "rough.seed", "%llu", (unsigned long long)seed);
-        pv_meta_set(&out.meta, "ifft.window", "%.17g", T);
-        pv_meta_set(&out.meta, "ifft.t0", "%.17g", t0);
-        pv_meta_set(&out.meta, "ifft.real_part", "the dynamic part only: sum_j A_j Re(exp(-i phi_j) c_j(t))");
-        pv_tool_history(&tool, &out);
-        pv_case_stamp(&out.meta);
+        realise(&g, P, oc, noc, seed, r, out.data, c);
+        sample_meta(&out, &g, a, names, noc, r, seed);
         if (pv_write(wr, &out, &err))
             pv_tool_die(&tool, &err);
         pv_frame_free(&out);
@@ -240,15 +308,11 @@ int main(int argc, char **argv)
     }
     if (pv_writer_close(wr, &err))
         pv_tool_die(&tool, &err);
-    for (size_t j = 0; j < nf; j++) {
+    for (size_t j = 0; j < g.nf; j++)
         pv_ifft_free(P[j]);
-        pv_dyn_run_free(&R[j]);
-    }
     free(P);
-    free(R);
     free(c);
-    free(om);
-    free(wj);
+    free_grid(&g);
     pv_args_free(a);
     pv_tool_finish(&tool);
 }

@@ -1,9 +1,12 @@
 /* Loaded streams of the roughness chain (dynrun.h). */
 #include "dynrun.h"
 
+#include <errno.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "casecheck.h"
 #include "chainkeys.h"
 
 static const char *const in_axes[] = {"component", "receiver", "hydraulic", "harmonic", NULL};
@@ -37,7 +40,6 @@ static int take_frame(pv_frame *f, const char *what, const pv_qframe *qf, void *
         R->V = V;
         R->length = 0;
         pv_meta_get_double(&f->meta, "train.length", &R->length);
-        R->dq = qf->dq;
         R->nq = qf->count;
         R->nval = ca.ax[0].n * ca.ax[1].n * ca.ax[2].n;
         R->q = calloc((size_t)R->nq, sizeof *R->q);
@@ -65,9 +67,24 @@ static int take_frame(pv_frame *f, const char *what, const pv_qframe *qf, void *
 int pv_dyn_run_read(pv_reader *rd, const char *name, const char *tool, pv_dyn_run *R, pv_err *err)
 {
     memset(R, 0, sizeof *R);
+    snprintf(R->name, sizeof R->name, "%s", name);
     taking tk = {R, 0};
-    if (pv_q_stream_read(rd, name, PV_KIND_LOADED, tool, take_frame, &tk, err)) return -1;
+    if (pv_q_stream_read(rd, name, PV_KIND_LOADED, tool, take_frame, &tk, &R->dq, err)) return -1;
     return 0;
+}
+
+int pv_dyn_run_read_file(const char *path, const char *tool, pv_dyn_run *R, pv_err *err)
+{
+    int std = !path || !strcmp(path, "-");
+    const char *name = std ? "<stdin>" : path;
+    FILE *fp = std ? stdin : fopen(path, "rb");
+    if (!fp) return pv_fail(err, PV_ERR_RUNTIME, "cannot open '%s': %s", path, strerror(errno));
+    pv_reader *rd = pv_reader_new(fp, name);
+    int rc = rd ? pv_dyn_run_read(rd, name, tool, R, err) : pv_fail(err, PV_ERR_RUNTIME, "out of memory");
+    pv_reader_free(rd);
+    if (!std) fclose(fp);
+    if (rc) pv_dyn_run_free(R);
+    return rc;
 }
 
 void pv_dyn_run_free(pv_dyn_run *R)
@@ -79,10 +96,28 @@ void pv_dyn_run_free(pv_dyn_run *R)
     memset(R, 0, sizeof *R);
 }
 
-int pv_dyn_run_same_layout(const pv_dyn_run *a, const pv_dyn_run *b, const char *bname, pv_err *err)
+int pv_dyn_run_same_case(const pv_dyn_run *a, const pv_dyn_run *b, pv_err *err)
 {
     if (!pv_axis_same_labels(&a->ca.ax[1], &b->ca.ax[1]) || !pv_axis_same_labels(&a->ca.ax[2], &b->ca.ax[2]) ||
         !pv_same_number(a->V, b->V, 1e-9))
-        return pv_fail(err, PV_ERR_USAGE, "%s: other receivers, cases or speed than the first input", bname);
+        return pv_fail(err, PV_ERR_USAGE, "%s: other receivers, cases or speed than the first input", b->name);
+    return pv_case_check(&a->first.meta, a->name, &b->first.meta, b->name, PV_CASE_GRID_DIFFER, err);
+}
+
+int pv_dyn_grid_read(const char *const *paths, size_t n, const char *tool, pv_dyn_run *first, pv_dyn_take_fn take,
+                     void *ctx, pv_err *err)
+{
+    memset(first, 0, sizeof *first);
+    if (pv_dyn_run_read_file(paths[0], tool, first, err) || take(first, 0, ctx, err))
+        return -1;
+    for (size_t j = 1; j < n; j++) {
+        pv_dyn_run R;
+        if (pv_dyn_run_read_file(paths[j], tool, &R, err))
+            return -1;
+        int rc = pv_dyn_run_same_case(first, &R, err) || take(&R, j, ctx, err);
+        pv_dyn_run_free(&R);
+        if (rc)
+            return -1;
+    }
     return 0;
 }

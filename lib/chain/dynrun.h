@@ -12,9 +12,10 @@
 #include "qstream.h"
 
 typedef struct {
+    char name[256];      /* the stream's name, for messages */
     pv_frame first;      /* the first q frame's metadata and axes (payload kept in L) */
     pv_chain_axes ca;    /* its component, receiver, hydraulic and harmonic axes */
-    double omega, V, length, dq;
+    double omega, V, length, dq; /* dq: the spacing of the q values (pv_q_grid_check) */
     long nq;             /* q.count */
     size_t nval;         /* values per q: components x receivers x cases */
     double *q;           /* q of each index */
@@ -41,7 +42,22 @@ static inline double complex pv_dyn_run_at(const pv_dyn_run *R, long n, size_t c
     return pv_dyn_run_series(R, c, r, h)[(size_t)n * R->nval];
 }
 
-/* 0 when b has a's receivers, cases and speed (else a message naming b). */
-int pv_dyn_run_same_layout(const pv_dyn_run *a, const pv_dyn_run *b, const char *bname, pv_err *err);
+/* Reads the file at path ("-": standard input) as pv_dyn_run_read does. */
+int pv_dyn_run_read_file(const char *path, const char *tool, pv_dyn_run *R, pv_err *err);
+
+/* 0 when b is a's case at another load frequency: the same receivers, cases
+ * and speed, and every case key the same but those of PV_CASE_GRID_DIFFER
+ * (casecheck.h); else a message naming b, the key and both values. */
+int pv_dyn_run_same_case(const pv_dyn_run *a, const pv_dyn_run *b, pv_err *err);
+
+/* A grid of load frequencies: reads the loaded streams at paths[0..n-1] one at
+ * a time, the first into *first (kept whole; the caller frees it), each later
+ * one checked against it (pv_dyn_run_same_case) and handed to take(R, j, ctx,
+ * err), which may keep it by copying *R and emptying it (else it is freed);
+ * take(first, 0, ...) too, which must not empty it. Memory: the first input
+ * and one more, unless take keeps them. */
+typedef int (*pv_dyn_take_fn)(pv_dyn_run *R, size_t j, void *ctx, pv_err *err);
+int pv_dyn_grid_read(const char *const *paths, size_t n, const char *tool, pv_dyn_run *first, pv_dyn_take_fn take,
+                     void *ctx, pv_err *err);
 
 #endif

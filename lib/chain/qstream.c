@@ -1,6 +1,8 @@
 #include "qstream.h"
+#include "chainframe.h"
 #include "limits.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -228,20 +230,28 @@ int pv_qtrack_finish(const pv_qtrack *t, int need_all, pv_err *err)
 }
 
 int pv_q_stream_read(pv_reader *rd, const char *name, pv_kind kind, const char *tool, pv_q_take_fn take, void *ctx,
-                     pv_err *err)
+                     double *dq, pv_err *err)
 {
     pv_qtrack track;
     pv_qtrack_init(&track, name);
     pv_frame f;
     memset(&f, 0, sizeof f);
     long k = 0;
-    int rc, fail = 0;
+    double *q = NULL, dq_meta = 0;
+    int rc, fail = 0, half = 0;
     while (!fail && (rc = pv_read(rd, &f, err)) == 1) {
         char what[300];
         snprintf(what, sizeof what, "%s frame %ld", name, k++);
         pv_qframe qf;
-        fail = pv_frame_expect_kind(&f, kind, tool, err) || pv_qtrack_add(&track, &f.meta, what, &qf, err) ||
-               take(&f, what, &qf, ctx, err);
+        fail = pv_frame_expect_kind(&f, kind, tool, err) || pv_qtrack_add(&track, &f.meta, what, &qf, err);
+        if (!fail && !q && !(q = calloc((size_t)track.count, sizeof *q)))
+            fail = pv_fail(err, PV_ERR_RUNTIME, "out of memory for a grid of %ld q", track.count);
+        if (!fail) {
+            q[qf.index] = qf.q;
+            dq_meta = qf.dq;
+            half = qf.half;
+            fail = take(&f, what, &qf, ctx, err) != 0;
+        }
         pv_frame_free(&f);
     }
     if (!fail && rc < 0)
@@ -250,6 +260,31 @@ int pv_q_stream_read(pv_reader *rd, const char *name, pv_kind kind, const char *
         fail = pv_fail(err, PV_ERR_FORMAT, "%s: no frames (an empty stream)", name);
     if (!fail)
         fail = pv_qtrack_finish(&track, 1, err) != 0;
+    if (!fail)
+        fail = pv_q_grid_check(q, track.count, dq_meta, half, name, dq, err) != 0;
+    if (!fail && dq_meta > 0)
+        *dq = dq_meta; /* checked against the values; the writer's own number */
+    free(q);
     pv_qtrack_free(&track);
     return fail ? -1 : 0;
+}
+
+int pv_q_grid_check(const double *q, long nq, double dq_meta, int half, const char *name, double *dq_out,
+                    pv_err *err)
+{
+    double dq = nq > 1 ? (q[nq - 1] - q[0]) / (double)(nq - 1) : dq_meta;
+    if (!(dq > 0) || !isfinite(dq))
+        return pv_fail(err, PV_ERR_FORMAT, "%s: the q grid does not increase (dq = %g)", name, dq);
+    for (long n = 0; n < nq; n++)
+        if (!(fabs(q[n] - (q[0] + (double)n * dq)) <= 1e-6 * dq))
+            return pv_fail(err, PV_ERR_FORMAT, "%s: q is not uniform (q[%ld] = %.10g, expected %.10g): "
+                           "pvkernel's grid is wanted", name, n, q[n], q[0] + (double)n * dq);
+    if (dq_meta > 0 && !pv_same_number(dq, dq_meta, 1e-6))
+        return pv_fail(err, PV_ERR_FORMAT, "%s: the q spacing %.10g disagrees with q.dq = %.10g", name, dq,
+                       dq_meta);
+    if (half && !(fabs(q[0] - 0.5 * dq) <= 1e-6 * dq))
+        return pv_fail(err, PV_ERR_FORMAT, "%s: q.half=conj, but the grid starts at q = %.10g, not dq/2 = %.10g",
+                       name, q[0], 0.5 * dq);
+    *dq_out = dq;
+    return 0;
 }

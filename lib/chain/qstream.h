@@ -73,9 +73,19 @@ void pv_qtrack_free(pv_qtrack *t);
  * be of kind `kind` (tool names the reader in that message), is recorded by
  * a pv_qtrack and handed to take(f, what, qf, ctx, err), what = "NAME frame
  * K"; take may keep f's payload by emptying f. The stream must hold frames
- * and every q of its grid. Returns take's, the reader's or the grid's error. */
+ * and every q of its grid, and the grid's values pass pv_q_grid_check; *dq
+ * receives its spacing (q.dq when given, checked against the values). Returns take's, the reader's or the grid's error. */
+/* The q values of a whole grid, by q.index (nq >= 1): increasing and uniform,
+ * q_n = q_0 + n dq to 1e-6 dq, the spacing agreeing with q.dq (dq_meta > 0,
+ * to 1e-6; 0: absent) and, for a q.half=conj grid, starting at dq/2. Every
+ * reader that sums over q or takes a count or scale from the grid checks it
+ * here, so metadata that disagrees with its own values is refused, not
+ * trusted. *dq receives the spacing of the values (q.dq for one q). */
+int pv_q_grid_check(const double *q, long nq, double dq_meta, int half, const char *name, double *dq,
+                    pv_err *err);
+
 typedef int (*pv_q_take_fn)(pv_frame *f, const char *what, const pv_qframe *qf, void *ctx, pv_err *err);
 int pv_q_stream_read(pv_reader *rd, const char *name, pv_kind kind, const char *tool, pv_q_take_fn take, void *ctx,
-                     pv_err *err);
+                     double *dq, pv_err *err);
 
 #endif

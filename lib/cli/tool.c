@@ -181,6 +181,22 @@ void pv_tool_close_reader(pv_reader *rd, FILE *fp)
         fclose(fp);
 }
 
+pv_reader *pv_tool_open_input_reader(const pv_tool *t, const pv_args *a, const char **name, FILE **fp)
+{
+    return pv_tool_open_reader(t, pv_args_nfiles(a) ? pv_args_file(a, 0) : NULL, name, fp);
+}
+
+void pv_tool_write_one_frame(const pv_tool *t, const pv_frame *f, int compress)
+{
+    pv_err err = {0};
+    pv_tool_refuse_terminal_output(t);
+    pv_writer *wr = pv_writer_new(stdout, "<stdout>", compress);
+    if (!wr)
+        pv_tool_fail(t, PV_ERR_RUNTIME, "out of memory");
+    if (pv_write(wr, f, &err) || pv_writer_close(wr, &err))
+        pv_tool_die(t, &err);
+}
+
 void pv_tool_read_one_frame(const pv_tool *t, const char *path, const char *what, pv_frame *f)
 {
     pv_err err = {0};

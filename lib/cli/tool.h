@@ -44,10 +44,16 @@ FILE *pv_tool_open_path(const pv_tool *t, const char *path, const char **name);
  * of memory. pv_tool_close_reader frees it and closes the file (not stdin). */
 pv_reader *pv_tool_open_reader(const pv_tool *t, const char *path, const char **name, FILE **fp);
 void pv_tool_close_reader(pv_reader *rd, FILE *fp);
+/* The reader on the tool's one input: the positional file if given, else stdin. */
+pv_reader *pv_tool_open_input_reader(const pv_tool *t, const pv_args *a, const char **name, FILE **fp);
 
 /* Reads the one frame of the file at path into f; what names it in messages.
  * An empty stream, a second frame or a bad one ends the tool with a message. */
 void pv_tool_read_one_frame(const pv_tool *t, const char *path, const char *what, pv_frame *f);
+
+/* Writes f alone to stdout (deflate level compress) and closes the stream:
+ * refuses a terminal, dies on a failed write (EPIPE quietly). */
+void pv_tool_write_one_frame(const pv_tool *t, const pv_frame *f, int compress);
 
 /* For tools that write frames: refuses (exit 2) when stdout is a terminal. */
 void pv_tool_refuse_terminal_output(const pv_tool *t);

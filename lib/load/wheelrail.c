@@ -56,6 +56,27 @@ double pv_hertz_stiffness(double P, double R)
     return 1.5 * cbrt(P) / G;
 }
 
+void pv_receptance_row(size_t k, size_t n, const double *pos, int cross, long nq, double q0, double dq,
+                       const double complex *H, double complex *A)
+{
+    enum { RESTART = 64 };
+    for (size_t l = 0; l < n; l++) {
+        if (!cross && k != l) {
+            A[k + n * l] = 0;
+            continue;
+        }
+        double xi = pos[k] - pos[l];
+        double complex step = cexp(-I * dq * xi), s = 0, z = 0;
+        for (long i = 0; i < nq; i++) {
+            z = i % RESTART ? z * step : cexp(-I * (q0 + (double)i * dq) * xi);
+            s += H[i] * z;
+        }
+        A[k + n * l] = s * dq / (2 * M_PI);
+    }
+}
+
+/* Gaussian elimination column by column, the inner loops down a column
+ * (contiguous in column-major storage); row r's multiplier is kept in M[r, c]. */
 int pv_csolve(size_t n, double complex *M, double complex *b)
 {
     for (size_t c = 0; c < n; c++) {
@@ -75,13 +96,16 @@ int pv_csolve(size_t n, double complex *M, double complex *b)
             b[c] = b[p];
             b[p] = t;
         }
+        double complex *mc = M + n * c;
         for (size_t r = c + 1; r < n; r++) {
-            double complex f = M[r + n * c] / M[c + n * c];
-            if (f == 0)
-                continue;
-            for (size_t k = c; k < n; k++)
-                M[r + n * k] -= f * M[c + n * k];
-            b[r] -= f * b[c];
+            mc[r] /= mc[c];
+            b[r] -= mc[r] * b[c];
+        }
+        for (size_t k = c + 1; k < n; k++) {
+            double complex *mk = M + n * k, t = mk[c];
+            if (t != 0)
+                for (size_t r = c + 1; r < n; r++)
+                    mk[r] -= mc[r] * t;
         }
     }
     for (size_t c = n; c-- > 0;) {

@@ -91,14 +91,14 @@ refuse tt-line-word 2 "word.tt:1: 'train=a': a line is 'passage key=value ...'" 
 bad missing 'passage train=a speed=10 day=1 night=1 history=nosuch.pv\n'
 refuse history-missing 1 "nosuch.pv" pvassess timetable=missing.tt
 pvload train=paper5 coupled.pv | pvifft components=pf warn=n > honlypf.pv
-bad pfonly 'passage train=a speed=10 day=1 night=1 history=honlypf.pv\n'
+bad pfonly 'passage train=paper5 speed=100km/h day=1 night=1 history=honlypf.pv\n'
 refuse history-no-velocity 2 "has no velocity" pvassess timetable=pfonly.tt
 refuse component-absent 2 "has no component 'vy'" pvassess timetable=line.tt component=vy
 refuse component-not-velocity 2 "'pf' is not a velocity" pvassess timetable=line.tt component=pf
 refuse receiver-absent 2 "has no receiver 'y99:z0'" pvassess timetable=line.tt receiver=y99:z0
 pvkernel speed=100km/h modes=4 nq=128 window=12 accuracy=1 y=8,20 hydraulic=permeable tol=5e-2 |
     pvcouple embankment=paper-stiff | pvload train=ice3 | pvifft components=vz warn=n > hother.pv
-bad mixed 'passage train=a speed=10 day=1 night=1 history=h5.pv\npassage train=b speed=10 day=1 night=1 history=hother.pv\n'
+bad mixed 'passage train=paper5 speed=100km/h day=1 night=1 history=h5.pv\npassage train=ice3 speed=100km/h day=1 night=1 history=hother.pv\n'
 refuse receivers-differ 2 "has no receiver 'y16:z0'" pvassess timetable=mixed.tt
 cat h5.pv hice.pv > two.pv
 bad twoframes 'passage train=a speed=10 day=1 night=1 history=two.pv\n'

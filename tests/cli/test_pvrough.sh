@@ -15,18 +15,19 @@ rec() { pvinfo "$1" | sed -n "s/^  meta: rough.receptance_$2=//p"; }
 # the receptance at the rail under a slow load: V = 0.05, 0.1, 0.2 m/s over 200 m of track
 for V in 0.05 0.1 0.2; do
     coupled speed=$V f0=20 window=$(calc '200 / v' v=$V) nq=512 > c$V.pv
-    pvrough train=single c$V.pv > f$V.pv
+    pvrough train=single load=152kN c$V.pv > f$V.pv
 done
 coupled speed=0.1 f0=-20 window=2000 nq=512 > cneg.pv
-pvrough train=single cneg.pv > fneg.pv
+pvrough train=single load=152kN cneg.pv > fneg.pv
 re1=$(rec f0.05.pv re); im1=$(rec f0.05.pv im); re2=$(rec f0.1.pv re); im2=$(rec f0.1.pv im)
 re4=$(rec f0.2.pv re); im4=$(rec f0.2.pv im); ren=$(rec fneg.pv re); imn=$(rec fneg.pv im)
 check receptance-passive gt "$im2" 0
 check receptance-real sh -c "awk -v a=$re2 -v b=$im2 -v c=$ren -v d=$imn 'BEGIN { m = sqrt(a * a + b * b); exit !((a - c) ^ 2 + (b + d) ^ 2 < 1e-20 * m * m) }'"
-# V -> 0: the change halves with V (first order), so the V = 0.05 m/s value is the stationary one to about 2 %
-check receptance-converges sh -c "awk -v a=$re1 -v b=$im1 -v c=$re2 -v d=$im2 -v e=$re4 -v f=$im4 'BEGIN {
+# V -> 0: the change falls as V^2 (second order: the observed order log2(d2/d1)
+# is 2.000, where first order would be 1), so the V = 0.05 m/s value is the stationary one to 2 %
+check receptance-converges-second-order sh -c "awk -v a=$re1 -v b=$im1 -v c=$re2 -v d=$im2 -v e=$re4 -v f=$im4 'BEGIN {
     d1 = sqrt((a - c) ^ 2 + (b - d) ^ 2); d2 = sqrt((c - e) ^ 2 + (d - f) ^ 2); m = sqrt(a * a + b * b)
-    exit !(d1 < 0.7 * d2 && d1 < 0.02 * m) }'"
+    p = log(d2 / d1) / log(2); exit !(d1 > 0 && p > 1.8 && p < 2.2 && d1 < 0.02 * m) }'"
 
 # the single axle against the closed form, with the Hertz spring pvrough reports
 F=$(pvdump select=quantity:F_abs,axle:a0 f0.1.pv | awk '!/^#/ && NF { print $NF }')
