@@ -1,0 +1,175 @@
+/* Issue 21's shared checks in the library: the case check of combined inputs
+ * (every key of either side compared, an explicit list of what may differ,
+ * prefixes, a key that one side lacks), the labels a timetable line declares
+ * against its history, the q-grid validator (spacing, q.dq against the
+ * values, uniformity, the half grid's start), and pvrough's receptance rows
+ * (the phase recurrence against the direct sum) and elimination (residual). */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "casecheck.h"
+#include "harness.h"
+#include "qstream.h"
+#include "wheelrail.h"
+
+static void put(pv_meta *m, const char *k, const char *v) { pv_meta_set(m, k, "%s", v); }
+
+static void test_case_check(void)
+{
+    PVT_SUITE("casecheck");
+    pv_err err = {0};
+    pv_meta a = {0}, b = {0};
+    put(&a, "soil.mu", "6000000");
+    put(&a, "load.omega", "100");
+    put(&a, "error.quadrature", "1e-4");
+    put(&a, "q", "0.5"); /* per q: never compared */
+    put(&b, "soil.mu", "6000000");
+    put(&b, "load.omega", "125");
+    put(&b, "error.quadrature", "3e-4");
+    put(&b, "q", "0.7");
+    CHECK("grid-may-differ-in-omega", pv_case_check(&a, "a", &b, "b", PV_CASE_GRID_DIFFER, &err) == 0, "%s", err.msg);
+    CHECK("omega-compared-without-list", pv_case_check(&a, "a", &b, "b", NULL, &err) != 0 &&
+          strstr(err.msg, "load.omega=125 in b, 100 in a"), "%s", err.msg);
+    put(&b, "soil.mu", "7000000");
+    CHECK("site-differs", pv_case_check(&a, "a", &b, "b", PV_CASE_GRID_DIFFER, &err) != 0 &&
+          strstr(err.msg, "b: not the case of a: soil.mu=7000000 in b, 6000000 in a"), "%s", err.msg);
+    put(&b, "soil.mu", "6000000");
+    put(&b, "embankment.d", "0.5"); /* a key the first lacks */
+    CHECK("extra-key-differs", pv_case_check(&a, "a", &b, "b", PV_CASE_GRID_DIFFER, &err) != 0 &&
+          strstr(err.msg, "embankment.d=0.5 there, a has no embankment.d"), "%s", err.msg);
+    CHECK("missing-key-differs", pv_case_check(&b, "b", &a, "a", PV_CASE_GRID_DIFFER, &err) != 0 &&
+          strstr(err.msg, "a: not the case of b: embankment.d=0.5 there, a has no embankment.d"), "%s", err.msg);
+    static const char *const emb[] = {"embankment.", NULL};
+    CHECK("prefix-may-differ", pv_case_check(&a, "a", &b, "b", emb, &err) != 0 &&
+          strstr(err.msg, "load.omega"), "%s", err.msg);
+    static const char *const both[] = {"embankment.", "load.omega", NULL};
+    CHECK("prefix-and-key", pv_case_check(&a, "a", &b, "b", both, &err) == 0, "%s", err.msg);
+    static const char *const notprefix[] = {"embankment", "load.omega", NULL};
+    CHECK("a-name-without-dot-is-one-key", pv_case_check(&a, "a", &b, "b", notprefix, &err) != 0, "accepted");
+    pv_meta_free(&a);
+    pv_meta_free(&b);
+}
+
+static void test_labels(void)
+{
+    PVT_SUITE("casecheck-labels");
+    pv_err err = {0};
+    pv_meta m = {0};
+    put(&m, "train.name", "freight: locomotive and four wagons");
+    put(&m, "load.speed", "22.222222222222221");
+    double V = 80 / 3.6;
+    CHECK("first-word", pv_case_check_labels(&m, "h.pv", "tt", "freight", V, &err) == 0, "%s", err.msg);
+    CHECK("case-aside", pv_case_check_labels(&m, "h.pv", "tt", "Freight", V, &err) == 0, "%s", err.msg);
+    CHECK("whole-name", pv_case_check_labels(&m, "h.pv", "tt", "freight: locomotive and four wagons", V, &err) == 0,
+          "%s", err.msg);
+    CHECK("prefix-is-not-a-word", pv_case_check_labels(&m, "h.pv", "tt", "fre", V, &err) != 0, "accepted");
+    CHECK("other-train", pv_case_check_labels(&m, "h.pv", "tt", "ice3", V, &err) != 0 &&
+          strstr(err.msg, "tt: train=ice3, but h.pv is the train 'freight"), "%s", err.msg);
+    CHECK("other-speed", pv_case_check_labels(&m, "h.pv", "tt", "freight", V * (1 + 1e-5), &err) != 0 &&
+          strstr(err.msg, "h.pv is at 80 km/h"), "%s", err.msg);
+    CHECK("speed-to-1e-6", pv_case_check_labels(&m, "h.pv", "tt", "freight", V * (1 + 1e-7), &err) == 0, "%s",
+          err.msg);
+    pv_meta none = {0};
+    CHECK("no-labels-in-history", pv_case_check_labels(&none, "h.pv", "tt", "freight", V, &err) != 0, "accepted");
+    pv_meta_free(&m);
+}
+
+static void test_q_grid(void)
+{
+    PVT_SUITE("qgrid");
+    pv_err err = {0};
+    enum { N = 64 };
+    double q[N], dq = 0.015707963267948967, got;
+    for (int n = 0; n < N; n++)
+        q[n] = (n - (N - 1) / 2.0) * dq;
+    CHECK("whole-grid", pv_q_grid_check(q, N, dq, 0, "s", &got, &err) == 0 && fabs(got - dq) < 1e-15, "%s",
+          err.msg);
+    CHECK("no-q.dq", pv_q_grid_check(q, N, 0, 0, "s", &got, &err) == 0 && fabs(got - dq) < 1e-15, "%s", err.msg);
+    CHECK("q.dq-1e-30", pv_q_grid_check(q, N, 1e-30, 0, "s", &got, &err) != 0 && strstr(err.msg, "disagrees"),
+          "%s", err.msg);
+    CHECK("q.dq-1e-8", pv_q_grid_check(q, N, 1e-8, 0, "s", &got, &err) != 0, "accepted");
+    CHECK("q.dq-off-by-1e-5", pv_q_grid_check(q, N, dq * (1 + 1e-5), 0, "s", &got, &err) != 0, "accepted");
+    CHECK("q.dq-off-by-1e-9", pv_q_grid_check(q, N, dq * (1 + 1e-9), 0, "s", &got, &err) == 0, "%s", err.msg);
+    CHECK("one-q-takes-q.dq", pv_q_grid_check(q, 1, dq, 0, "s", &got, &err) == 0 && got == dq, "%s", err.msg);
+    CHECK("one-q-without-q.dq", pv_q_grid_check(q, 1, 0, 0, "s", &got, &err) != 0, "accepted");
+    CHECK("half-needs-dq/2", pv_q_grid_check(q, N, dq, 1, "s", &got, &err) != 0 && strstr(err.msg, "dq/2"), "%s",
+          err.msg);
+    double h[N];
+    for (int n = 0; n < N; n++)
+        h[n] = (n + 0.5) * dq;
+    CHECK("half-grid", pv_q_grid_check(h, N, dq, 1, "s", &got, &err) == 0, "%s", err.msg);
+    q[17] += 1e-3 * dq;
+    CHECK("bent", pv_q_grid_check(q, N, dq, 0, "s", &got, &err) != 0 && strstr(err.msg, "q[17]"), "%s", err.msg);
+    q[17] = NAN;
+    CHECK("nan-q", pv_q_grid_check(q, N, dq, 0, "s", &got, &err) != 0, "accepted");
+    for (int n = 0; n < N; n++)
+        q[n] = -n * dq;
+    CHECK("decreasing", pv_q_grid_check(q, N, 0, 0, "s", &got, &err) != 0 && strstr(err.msg, "does not increase"),
+          "%s", err.msg);
+}
+
+/* The receptance rows against the direct sum with cexp per term, on a long
+ * grid (the recurrence's error would grow with it unrestarted), and the
+ * elimination's residual on the system they make. */
+static void test_receptance(void)
+{
+    PVT_SUITE("receptance-row");
+    enum { NQ = 4096, NA = 12 };
+    double dq = 2 * M_PI / 3000, q0 = -(NQ - 1) / 2.0 * dq, pos[NA];
+    double complex *H = malloc(NQ * sizeof *H), A[NA * NA], A0[NA * NA];
+    for (long i = 0; i < NQ; i++) {
+        double q = q0 + (double)i * dq;
+        H[i] = 1e-9 / (1 + q * q - 0.3 * I * q + 0.1 * I);
+    }
+    for (int k = 0; k < NA; k++)
+        pos[k] = 2.5 * k + 17.375 * (k / 2) + 0.001 * k * k;
+    for (size_t k = 0; k < NA; k++)
+        pv_receptance_row(k, NA, pos, 1, NQ, q0, dq, H, A);
+    double worst = 0, scale = 0;
+    for (int k = 0; k < NA; k++)
+        for (int l = 0; l < NA; l++) {
+            double complex s = 0;
+            for (long i = 0; i < NQ; i++)
+                s += H[i] * cexp(-I * (q0 + (double)i * dq) * (pos[k] - pos[l]));
+            s *= dq / (2 * M_PI);
+            worst = pvt_max(worst, cabs(A[k + NA * l] - s));
+            scale = pvt_max(scale, cabs(s));
+        }
+    CHECK("recurrence-against-direct", !pvt_bad(worst, 1e-12 * scale), "max |diff| %g of %g", worst, scale);
+    size_t one = 3;
+    pv_receptance_row(one, NA, pos, 0, NQ, q0, dq, H, A0);
+    int zeros = 1;
+    for (size_t l = 0; l < NA; l++)
+        zeros &= l == one ? A0[one + NA * l] == A[one + NA * l] : A0[one + NA * l] == 0;
+    CHECK("no-cross-only-the-diagonal", zeros, "off-diagonal entries or another A_kk");
+    /* the system (A + d I) x = b by elimination: residual to round-off */
+    double complex M[NA * NA], x[NA], b[NA], d = 2e-9 + 1e-10 * I;
+    for (int e = 0; e < NA * NA; e++)
+        M[e] = A[e];
+    for (int k = 0; k < NA; k++) {
+        M[k + NA * k] += d;
+        b[k] = x[k] = cexp(I * 0.7 * k);
+    }
+    CHECK("solve", pv_csolve(NA, M, x) == 0, "singular");
+    double res = 0, bs = 0;
+    for (int k = 0; k < NA; k++) {
+        double complex s = d * x[k];
+        for (int l = 0; l < NA; l++)
+            s += A[k + NA * l] * x[l];
+        res = pvt_max(res, cabs(s - b[k]));
+        bs = pvt_max(bs, cabs(b[k]));
+    }
+    CHECK("solve-residual", !pvt_bad(res, 1e-12 * bs), "residual %g", res);
+    free(H);
+}
+
+int main(void)
+{
+    test_case_check();
+    test_labels();
+    test_q_grid();
+    test_receptance();
+    PVT_END();
+}
