@@ -276,6 +276,19 @@ static void forces_meta(pv_frame *out, const rail_line *L, const pv_train *t, co
     free(pos);
 }
 
+/* The receptance from the q grid is periodic in the axles' distance, with
+ * period 2 pi / dq (the window's track length): a pair further apart than
+ * half of it would be coupled through an image of a nearer one. */
+static void check_period(const rail_line *L, const pv_train *t, const char *name, int cross)
+{
+    double P = 2 * M_PI / L->dq, len = pv_train_length(t);
+    if (cross && !(len <= 0.5 * P))
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%s: the q grid repeats the track every %.6g m (2 pi / q.dq), and the "
+                     "train %s is %.6g m long: axles more than %.6g m apart would couple through an image; a window "
+                     "of at least %.6g s (pvkernel window=), or cross=n", name, P, t->name, len, 0.5 * P,
+                     2 * len / L->V);
+}
+
 static void free_line(rail_line *L)
 {
     pv_frame_free(&L->first);
@@ -311,6 +324,7 @@ int main(int argc, char **argv)
     if (pv_q_stream_read(rd, name, PV_KIND_COUPLED, tool.name, take_frame, &tk, &L.dq, &err))
         pv_tool_die(&tool, &err);
     pv_tool_close_reader(rd, fp);
+    check_period(&L, &train, name, cross);
     double complex *point = pv_tool_alloc(&tool, L.nh, sizeof *point);
     pv_frame out;
     solve_forces(&L, &train, &veh, cross, pv_get_bool(a, "verbose") ? 1 : 0, &out, point);

@@ -9,7 +9,7 @@
 # their passage measures. README.md says what it shows.
 #
 #   make               full resolution into out/ (about 20 min on two cores)
-#   make QUICK=1       mezher2016 at 200 km/h, two frequencies, low resolution into out-quick/ (about 10 s)
+#   make QUICK=1       mezher2016 at 200 km/h, two frequencies, low resolution into out-quick/ (about 20 s)
 #   make SITES=paper SPEEDS=150   other sites (presets or site files) and speeds (km/h)
 #   make PERBAND=2     two (or 3) load frequencies per band instead of the centres
 HERE := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
@@ -26,10 +26,11 @@ REALISATIONS ?= $(call pick,20,4)
 ROUGHNESS ?= fra6+cnossos-m
 TRAIN ?= ice3
 # the resolution: modes and quadrature; q up to 1.2 (QUICK 0.8) times the
-# wave number of 50 m/s at max(f0, 10 Hz), over 400 m (QUICK 200 m) of track
+# wave number of 50 m/s at max(f0, 10 Hz), over 400 m of track (twice the
+# train: the receptances between its axles repeat every window, pvrough)
 RES := $(call pick,modes=8 accuracy=1,modes=4 accuracy=1)
 QF := $(call pick,1.2,0.8)
-TRACK := $(call pick,400,200)
+TRACK := 400
 Y := 8,16,32,64
 .SECONDARY:
 

@@ -180,9 +180,9 @@ check assessment/din-verdicts sh -c "grep -q '^verdict day .*NOT MET  *met  *met
 check assessment/frames sh -c "pvinfo '$d/assessment-paper.pv' | grep -q 'names=DIN_KB_Fmax_day'"
 
 # ---- roughness: the ICE 3 on mezher2016 at 200 km/h, two load
-# frequencies (quick: the 16 Hz band's dynamic level 97.6 dB re 1e-9 m/s at
-# 8 m, against 61.5 quasi-static; 31.5 Hz falling 104.6 / 97.6 / 85.5 /
-# 75.6 dB from 8 to 64 m)
+# frequencies (quick, over 400 m of track: the 16 Hz band's dynamic level
+# 97.8 dB re 1e-9 m/s at 8 m; 31.5 Hz falling 104.6 / 97.7 / 85.7 / 75.4 dB
+# from 8 to 64 m)
 study roughness
 d=$T/roughness
 check roughness/picture png "$d/roughness.png"

@@ -50,7 +50,7 @@ check coupled-differs sh -c '! cmp -s fn.txt fc.txt'
 
 # the chain to levels: twice the roughness (+6.02 dB) is +6.02 dB everywhere
 coupled speed=100km/h f0=20 window=14.4 nq=256 > c20.pv
-pvrough train=ice3 c20.pv > f20c.pv
+pvrough train=ice3 vehicle=custom unsprung=1800 contact=1.4e9 c20.pv > f20c.pv # one wheel over the grid
 pvload train=ice3 forces=f16c.pv c16.pv > l16.pv
 pvload train=ice3 forces=f20c.pv c20.pv > l20.pv
 printf '10m 30\n8m 29\n6.3m 28\n5m 27\n4m 26\n3.15m 25\n2.5m 24\n2m 23\n1.6m 22\n1.25m 21\n1m 20\n' > r1.txt
@@ -72,6 +72,11 @@ check levels-energy sh -c "awk -v e=$(cat eb.txt) 'NR == 1 { a = \$1 } NR == 2 {
     want = S1 * dW / V * a * a / V + S2 * dW / V * b * b / V; exit !(e > 0.999 * want && e < 1.001 * want) }' lines.txt"
 
 # misuse
+# a window of 200 m of track (7.2 s) holds no 193 m train: pairs 193 m apart would couple as 7 m apart
+coupled speed=100km/h f0=25 window=7.2 nq=128 > cshort.pv
+refuse window-shorter-than-twice-the-train 2 "the q grid repeats the track every 200 m" pvrough train=ice3 cshort.pv
+run pvrough train=ice3 cross=n cshort.pv
+expect window-short-uncoupled-ok 0
 refuse static-stream 2 "a harmonic load f0 != 0" sh -c 'pvkernel speed=100km/h nq=16 modes=1 accuracy=1 y=8 hydraulic=permeable | pvcouple embankment=paper-stiff | pvrough'
 refuse no-rail 2 "has no receiver 'wheel'" pvrough receiver=wheel c16.pv
 refuse wrong-train 2 "holds 32 axles; the train" pvload train=paper5 forces=f16c.pv c16.pv
@@ -112,8 +117,8 @@ check samples-expected-energy sh -c "awk -v e=$(cat eb.txt) -v s=$(cat es.txt) '
 pvstat measure=passage format=text S5.pv > sp.txt
 check samples-passage-measures sh -c "awk '\$1 == \"vz\" && \$2 == \"y8:z0\" { n++; if (!(\$7 > 0 && \$7 < 1e6)) bad++ } END { exit !(n == 5 && !bad) }' sp.txt"
 refuse samples-one-frequency 2 "at least two" pvrsample roughness=r1.txt l16.pv
-coupled speed=100km/h f0=25 window=7.2 nq=128 > c25.pv
-pvrough train=ice3 c25.pv > f25c.pv
+coupled speed=100km/h f0=25 window=28.8 nq=512 > c25.pv
+pvrough train=ice3 vehicle=custom unsprung=1800 contact=1.4e9 c25.pv > f25c.pv
 pvload train=ice3 forces=f25c.pv c25.pv > l25.pv
 refuse samples-other-window 2 "the same window=" pvrsample roughness=r1.txt l16.pv l25.pv
 refuse samples-not-dynamic 2 "pvrough's forces" pvrsample roughness=r1.txt plain.pv l20.pv
