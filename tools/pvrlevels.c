@@ -86,8 +86,10 @@ static int band_energies(pv_dyn_run *D, size_t j, void *ctx, pv_err *err)
     R->E = pv_tool_alloc(&tool, NB * nr * nh, sizeof *R->E);
     for (long n = 0; n < D->nq; n++) {
         double w = D->omega + D->q[n] * D->V, fr = fabs(w) / (2 * M_PI);
+        if (!(fr >= band_lo(0) && fr < band_hi(NB - 1))) /* outside 1-80 Hz (and no log of 0 made an int) */
+            continue;
         int b = (int)floor(10 * log10(fr) + 0.5);
-        if (fr > 0 && b >= 0 && b < NB && fr >= band_lo(b) && fr < band_hi(b))
+        if (b >= 0 && b < NB && fr >= band_lo(b) && fr < band_hi(b))
             for (size_t h = 0; h < nh; h++)
                 for (size_t r = 0; r < nr; r++) {
                     double complex v = -I * w * pv_dyn_run_at(D, n, (size_t)c, r, h);

@@ -131,6 +131,8 @@ static int take_frame(pv_frame *f, const char *what, const pv_qframe *qf, void *
     double V, om;
     if (pv_meta_get_double(&f->meta, PV_KEY_LOAD_SPEED, &V) || pv_meta_get_double(&f->meta, PV_KEY_LOAD_OMEGA, &om))
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s lacks load.speed or load.omega", what);
+    if (pv_check_load(V, om, what, e))
+        pv_tool_die(&tool, e);
     if (!L->q) {
         start_line(L, f, &ca, qf, V, om, what);
         f = &L->first;
@@ -181,20 +183,31 @@ static void read_vehicle(const pv_args *a, pv_vehicle *veh, const char **vsource
  * train (single: 1 N) would make it 53 times too soft at 152 kN. */
 static void contact_stiffness(const pv_args *a, const pv_train *train, pv_vehicle *veh)
 {
+    if (pv_is_set(a, "load") && (pv_is_set(a, "contact") || pv_get_bool(a, "rigid")))
+        pv_tool_fail(&tool, PV_ERR_USAGE, "load= sets the Hertz spring that contact= or rigid=y replaces: give one");
     if (pv_get_bool(a, "rigid")) {
         veh->kH = 0;
         return;
     }
     if (veh->kH > 0)
         return;
-    if (pv_is_set(a, "load") && pv_is_set(a, "contact"))
-        pv_tool_fail(&tool, PV_ERR_USAGE, "load= sets the Hertz spring that contact= replaces: give one");
     double P = pv_is_set(a, "load") ? pv_get_double(a, "load") : pv_train_total_load(train) / (double)train->n;
     if (!(P >= PV_AXLE_LOAD_PHYSICAL))
         pv_tool_fail(&tool, PV_ERR_USAGE, "the train %s carries %g N per axle, a unit load: the Hertz contact "
                      "stiffness follows the static axle load; give load= (e.g. load=152kN), contact= (N/m) or "
                      "rigid=y", train->name, P);
     veh->kH = 2 * pv_hertz_stiffness(0.5 * P, pv_get_double(a, "radius")); /* two wheels, each under P/2 */
+}
+
+typedef struct {
+    int verbose;
+    size_t h, nh; /* the case being summed, of nh */
+} progress;
+
+static void show_progress(size_t done, size_t total, void *ctx)
+{
+    const progress *p = ctx;
+    pv_tool_progress(&tool, p->verbose, p->h * total + done, p->nh * total);
 }
 
 /* The axles' forces per case into out (quantity F_re, F_im, F_abs x axle x
@@ -214,13 +227,12 @@ static void solve_forces(const rail_line *L, const pv_train *t, const pv_vehicle
     if (pv_frame_init(out, PV_KIND_STAT, PV_F64, 3 * n * nh, &err))
         pv_tool_die(&tool, &err);
     for (size_t h = 0; h < nh; h++) {
-        for (size_t k = 0; k < n; k++) {
-            pv_receptance_row(k, n, pos, cross, L->nq, L->q[0], L->dq, L->H + (size_t)L->nq * h, A);
-            pv_tool_progress(&tool, verbose, h * n + k + 1, nh * n);
-        }
-        point[h] = A[0];
-        if (pv_wheelrail_forces(n, A, veh, L->omega, r, F, &err))
+        progress pr = {verbose, h, nh};
+        if (pv_receptances(n, pos, cross, L->nq, L->q[0], L->dq, L->H + (size_t)L->nq * h, A, show_progress, &pr,
+                           &err) ||
+            pv_wheelrail_forces(n, A, veh, L->omega, r, F, &err))
             pv_tool_die(&tool, &err);
+        point[h] = A[0];
         for (size_t i = 0; i < n; i++) {
             double *d = (double *)out->data + 3 * (i + n * h);
             d[0] = creal(F[i]);

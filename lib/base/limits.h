@@ -9,7 +9,7 @@
 #define PV_LOAD_FREQ_MAX 1e4     /* Hz: |f0| of a load harmonic */
 #define PV_AXLE_LOAD_MAX 1e7     /* N per axle (about 1000 t) */
 #define PV_AXLE_LOAD_PHYSICAL 1e4 /* N: below, an axle load is a unit load, not a vehicle's (pvrough's Hertz spring) */
-#define PV_ROUGH_AXLES_MAX 1024   /* axles pvrough couples through the track (a dense n x n system per case) */
+#define PV_ROUGH_AXLES_MAX 2048   /* axles pvrough couples through the track: a dense n x n solve per case, 9 s CPU at 2048 */
 #define PV_TRAIN_LENGTH_MAX 1e4  /* m from the first to the last axle */
 #define PV_TRAIN_AXLES_MAX 4096  /* axles in one train */
 #define PV_NQ_MAX (1L << 24)     /* q samples of one grid */

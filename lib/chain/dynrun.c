@@ -8,6 +8,7 @@
 
 #include "casecheck.h"
 #include "chainkeys.h"
+#include "limits.h"
 
 static const char *const in_axes[] = {"component", "receiver", "hydraulic", "harmonic", NULL};
 
@@ -28,6 +29,7 @@ static int take_frame(pv_frame *f, const char *what, const pv_qframe *qf, void *
     double V, om;
     if (pv_meta_get_double(&f->meta, PV_KEY_LOAD_SPEED, &V) || pv_meta_get_double(&f->meta, PV_KEY_LOAD_OMEGA, &om))
         return pv_fail(e, PV_ERR_FORMAT, "%s lacks load.speed or load.omega", what);
+    if (pv_check_load(V, om, what, e)) return -1;
     if (!R->L) {
         pv_chain_axes ca;
         if (pv_chain_axes_get(f, in_axes, what, &ca, e)) return -1;
@@ -40,6 +42,9 @@ static int take_frame(pv_frame *f, const char *what, const pv_qframe *qf, void *
         R->V = V;
         R->length = 0;
         pv_meta_get_double(&f->meta, "train.length", &R->length);
+        if (!(R->length >= 0 && R->length <= PV_TRAIN_LENGTH_MAX))
+            return pv_fail(e, PV_ERR_FORMAT, "%s: train.length = %g m lies outside [0, %g] m", what, R->length,
+                           (double)PV_TRAIN_LENGTH_MAX);
         R->nq = qf->count;
         R->nval = ca.ax[0].n * ca.ax[1].n * ca.ax[2].n;
         R->q = calloc((size_t)R->nq, sizeof *R->q);

@@ -19,6 +19,11 @@ int pv_history_load(pv_history *h, const char *tool, pv_err *err)
     const pv_axis *t = &h->ca.ax[0];
     if (t->coords || !(t->d > 0) || t->n < 2)
         return pv_fail(err, PV_ERR_FORMAT, "%s: the t axis must be uniform with at least 2 samples", h->where);
+    /* dt sets the measures' window counts (DIN's 30 s cycles, running rms): bounded before they are formed */
+    if (!(t->d >= PV_HISTORY_DT_MIN && t->d <= PV_HISTORY_DT_MAX) || !(t->d * (double)t->n <= PV_HISTORY_T_MAX))
+        return pv_fail(err, PV_ERR_FORMAT, "%s: the t axis (step %g s, %zu samples) lies outside steps [%g, %g] s "
+                       "and %g s in all", h->where, t->d, t->n, PV_HISTORY_DT_MIN, PV_HISTORY_DT_MAX,
+                       PV_HISTORY_T_MAX);
     h->N = t->n;
     h->dt = t->d;
     h->t0 = t->o;

@@ -6,6 +6,10 @@
 
 #include "chainframe.h"
 
+#define PV_HISTORY_DT_MIN 1e-9 /* s */
+#define PV_HISTORY_DT_MAX 1e4  /* s */
+#define PV_HISTORY_T_MAX 1e9   /* s: a record's length */
+
 typedef struct {
     pv_frame f;
     char where[300]; /* "a.pv frame 3", for messages */

@@ -288,3 +288,14 @@ int pv_q_grid_check(const double *q, long nq, double dq_meta, int half, const ch
     *dq_out = dq;
     return 0;
 }
+
+int pv_check_load(double V, double omega, const char *what, pv_err *err)
+{
+    if (!(V >= PV_SPEED_MIN && V <= PV_SPEED_MAX))
+        return pv_fail(err, PV_ERR_FORMAT, "%s: load.speed = %g m/s lies outside [%g, %g] m/s", what, V, PV_SPEED_MIN,
+                       PV_SPEED_MAX);
+    if (!(fabs(omega) <= 2 * M_PI * PV_LOAD_FREQ_MAX))
+        return pv_fail(err, PV_ERR_FORMAT, "%s: load.omega = %g rad/s lies outside |f0| <= %g Hz", what, omega,
+                       PV_LOAD_FREQ_MAX);
+    return 0;
+}

@@ -84,6 +84,11 @@ void pv_qtrack_free(pv_qtrack *t);
 int pv_q_grid_check(const double *q, long nq, double dq_meta, int half, const char *name, double *dq,
                     pv_err *err);
 
+/* The speed V (m/s) and load frequency Omega (rad/s) a stream says it was
+ * made at, inside the limits every tool applies (limits.h): they scale the
+ * sums and set the time grids of the tools that read them. */
+int pv_check_load(double V, double omega, const char *what, pv_err *err);
+
 typedef int (*pv_q_take_fn)(pv_frame *f, const char *what, const pv_qframe *qf, void *ctx, pv_err *err);
 int pv_q_stream_read(pv_reader *rd, const char *name, pv_kind kind, const char *tool, pv_q_take_fn take, void *ctx,
                      double *dq, pv_err *err);

@@ -56,23 +56,86 @@ double pv_hertz_stiffness(double P, double R)
     return 1.5 * cbrt(P) / G;
 }
 
-void pv_receptance_row(size_t k, size_t n, const double *pos, int cross, long nq, double q0, double dq,
-                       const double complex *H, double complex *A)
+/* (dq / 2pi) sum_i H_i exp(-i q_i xi) into *plus and the same at -xi into *minus. */
+static void receptance_pair(long nq, double q0, double dq, const double complex *H, double xi,
+                            double complex *plus, double complex *minus)
 {
     enum { RESTART = 64 };
-    for (size_t l = 0; l < n; l++) {
-        if (!cross && k != l) {
-            A[k + n * l] = 0;
-            continue;
-        }
-        double xi = pos[k] - pos[l];
-        double complex step = cexp(-I * dq * xi), s = 0, z = 0;
-        for (long i = 0; i < nq; i++) {
-            z = i % RESTART ? z * step : cexp(-I * (q0 + (double)i * dq) * xi);
-            s += H[i] * z;
-        }
-        A[k + n * l] = s * dq / (2 * M_PI);
+    double complex step = cexp(-I * dq * xi), sp = 0, sm = 0, z = 0;
+    for (long i = 0; i < nq; i++) {
+        z = i % RESTART ? z * step : cexp(-I * (q0 + (double)i * dq) * xi);
+        sp += H[i] * z;
+        sm += H[i] * conj(z);
     }
+    *plus = sp * dq / (2 * M_PI);
+    *minus = sm * dq / (2 * M_PI);
+}
+
+typedef struct {
+    double d; /* |pos_k - pos_l| */
+    size_t k, l;
+} pair;
+
+static int by_distance(const void *a, const void *b)
+{
+    double x = ((const pair *)a)->d, y = ((const pair *)b)->d;
+    return x < y ? -1 : x > y;
+}
+
+/* The pairs k <= l (k = l alone without cross), sorted by distance; NULL on out of memory. */
+static pair *sorted_pairs(size_t n, const double *pos, int cross, size_t *np)
+{
+    size_t m = cross ? n * (n + 1) / 2 : n, j = 0;
+    pair *p = malloc((m ? m : 1) * sizeof *p);
+    if (!p)
+        return NULL;
+    for (size_t k = 0; k < n; k++)
+        for (size_t l = k; l < (cross ? n : k + 1); l++)
+            p[j++] = (pair){fabs(pos[k] - pos[l]), k, l};
+    qsort(p, m, sizeof *p, by_distance);
+    *np = m;
+    return p;
+}
+
+size_t pv_receptance_distances(size_t n, const double *pos, int cross)
+{
+    size_t np, groups = 0;
+    pair *p = sorted_pairs(n, pos, cross, &np);
+    for (size_t j = 0, first = 0; p && j < np; j++)
+        if (j == 0 || p[j].d - p[first].d > PV_RECEPTANCE_XI_TOL) {
+            groups++;
+            first = j;
+        }
+    free(p);
+    return groups;
+}
+
+int pv_receptances(size_t n, const double *pos, int cross, long nq, double q0, double dq, const double complex *H,
+                   double complex *A, pv_progress_fn progress, void *ctx, pv_err *err)
+{
+    size_t np;
+    pair *p = sorted_pairs(n, pos, cross, &np);
+    if (!p)
+        return pv_fail(err, PV_ERR_RUNTIME, "out of memory for the %zu axles' distances", n);
+    for (size_t e = 0; e < n * n; e++)
+        A[e] = 0;
+    size_t total = pv_receptance_distances(n, pos, cross), done = 0, first = 0;
+    double complex plus = 0, minus = 0;
+    for (size_t j = 0; j < np; j++) {
+        const pair *e = &p[j];
+        if (j == 0 || e->d - p[first].d > PV_RECEPTANCE_XI_TOL) {
+            first = j;
+            receptance_pair(nq, q0, dq, H, e->d, &plus, &minus);
+            if (progress)
+                progress(++done, total, ctx);
+        }
+        /* A_kl = A(pos_k - pos_l): +d where pos_k >= pos_l */
+        int ahead = pos[e->k] >= pos[e->l];
+        A[e->k + n * e->l] = ahead ? plus : minus;
+        A[e->l + n * e->k] = ahead ? minus : plus;
+    }
+    free(p);
+    return 0;
 }
 
 /* Gaussian elimination column by column, the inner loops down a column
@@ -102,10 +165,18 @@ int pv_csolve(size_t n, double complex *M, double complex *b)
             b[r] -= mc[r] * b[c];
         }
         for (size_t k = c + 1; k < n; k++) {
-            double complex *mk = M + n * k, t = mk[c];
-            if (t != 0)
-                for (size_t r = c + 1; r < n; r++)
-                    mk[r] -= mc[r] * t;
+            double complex t = M[c + n * k];
+            if (t == 0)
+                continue;
+            /* mk[r] -= mc[r] t in real arithmetic: the same numbers as the
+             * complex product for finite values, without its call per element */
+            double tr = creal(t), ti = cimag(t), *mk = (double *)(M + n * k);
+            const double *m = (const double *)mc;
+            for (size_t r = c + 1; r < n; r++) {
+                double a = m[2 * r], b = m[2 * r + 1];
+                mk[2 * r] -= a * tr - b * ti;
+                mk[2 * r + 1] -= a * ti + b * tr;
+            }
         }
     }
     for (size_t c = n; c-- > 0;) {

@@ -48,15 +48,23 @@ double pv_hertz_stiffness(double P, double R);
 int pv_wheelrail_forces(size_t n, const double complex *A, const pv_vehicle *v, double Omega,
                         const double complex *r, double complex *F, pv_err *err);
 
-/* Row k of the track's moving receptances between n axles at pos (m behind
- * the first), from the rail's u_z per unit axle load H_i on the uniform grid
- * q_i = q0 + i dq, i < nq: A_kl = (dq / 2pi) sum_i H_i exp(-i q_i (pos_k -
- * pos_l)) into A[k + n l] (cross = 0: A_kk alone, the others 0). The phase
- * factors come from the recurrence exp(-i q_i xi) = exp(-i q_(i-1) xi)
- * exp(-i dq xi), restarted from cexp every 64 steps: each term within
- * about 1e-14 of the direct one, at a complex product where cexp cost ten. */
-void pv_receptance_row(size_t k, size_t n, const double *pos, int cross, long nq, double q0, double dq,
-                       const double complex *H, double complex *A);
+/* The track's moving receptances between n axles at pos (m behind the
+ * first), from the rail's u_z per unit axle load H_i on the uniform grid
+ * q_i = q0 + i dq, i < nq: A_kl = A(pos_k - pos_l) into A[k + n l],
+ * A(xi) = (dq / 2pi) sum_i H_i exp(-i q_i xi) (cross = 0: A_kk alone, the
+ * others 0). A depends on the distance alone, and a train repeats its
+ * distances (equal cars): each distinct |xi| (within PV_RECEPTANCE_XI_TOL,
+ * a phase of 1e-9 q_max) is summed once, for +xi and -xi together. The
+ * phase factors come from the recurrence exp(-i q_i xi) = exp(-i q_(i-1) xi)
+ * exp(-i dq xi), restarted from cexp every 64 steps (each term within about
+ * 1e-14 of the direct one). progress(done, total, ctx) (may be NULL) after
+ * each distance. -1 on out of memory. */
+#define PV_RECEPTANCE_XI_TOL 1e-9 /* m */
+typedef void (*pv_progress_fn)(size_t done, size_t total, void *ctx);
+int pv_receptances(size_t n, const double *pos, int cross, long nq, double q0, double dq, const double complex *H,
+                   double complex *A, pv_progress_fn progress, void *ctx, pv_err *err);
+/* The number of distinct distances |pos_k - pos_l| that pv_receptances sums (0 included). */
+size_t pv_receptance_distances(size_t n, const double *pos, int cross);
 
 /* x = M^-1 b for an n x n column-major complex matrix M (overwritten by its
  * LU factors; partial pivoting); b becomes x. -1 if M is singular. */

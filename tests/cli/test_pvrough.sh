@@ -123,3 +123,27 @@ pvload train=ice3 forces=f25c.pv c25.pv > l25.pv
 refuse samples-other-window 2 "the same window=" pvrsample roughness=r1.txt l16.pv l25.pv
 refuse samples-not-dynamic 2 "pvrough's forces" pvrsample roughness=r1.txt plain.pv l20.pv
 refuse samples-bad-component 2 "is not one of" pvrsample roughness=r1.txt components=vw l16.pv l20.pv
+
+# issue 21, item 11: a unit-load train (single: 1 N) sets no Hertz spring; a
+# physical load does (load=), and the spring is Hertz's at that load
+refuse unit-load-hertz 2 "carries 1 N per axle, a unit load" pvrough train=single c16.pv
+refuse unit-load-file 2 "a unit load" sh -c 'printf "name tiny\n0 1N\n2.5 1N\n" > tiny.train; pvrough train=tiny.train vehicle=custom c16.pv'
+refuse load-and-contact 2 "give one" pvrough train=single load=152kN contact=1e9 c16.pv
+run pvrough train=single rigid=y c16.pv
+expect unit-load-rigid-ok 0
+run pvrough train=single contact=1.4e9 c16.pv
+expect unit-load-contact-ok 0
+kHs=$(pvrough train=single load=152kN c16.pv | pvinfo - | sed -n 's/^  meta: rough.vehicle=.*contact=//p')
+kHi=$(pvrough train=ice3 c16.pv | pvinfo - | sed -n 's/^  meta: rough.vehicle=.*contact=//p')
+check hertz-at-the-load-given sh -c "awk -v k=$kHs -v i=$kHi 'BEGIN {
+    want = 2 * 1.5 * exp(log(76000) / 3) / (4.57e-8 * exp(-0.149 * log(0.46)))
+    exit !((k - want) ^ 2 < 1e-24 * want * want && k == i && k > 2e9) }'"
+
+# issue 21, item 9: pvrough couples at most 2048 axles (its dense solve grows
+# as the cube: 9 s of CPU at 2048); each axle alone runs at any length; progress on stderr when asked
+awk 'BEGIN { print "name long"; for (i = 0; i < 2049; i++) printf "%.3f 150kN\n", 4.8 * i }' > long.train
+refuse axles-above-the-limit 2 "has 2049 axles: pvrough couples at most 2048" pvrough train=long.train vehicle=custom c16.pv
+run pvrough train=ice3 verbose=y c16.pv
+check progress-when-asked sh -c "tr '\r' '\n' < '$T/err' | grep -q '^pvrough: 68/68 (100%)\$'" # the ICE 3's 68 distinct axle distances
+run pvrough train=ice3 c16.pv
+check no-progress-on-a-file sh -c "[ ! -s '$T/err' ]"

@@ -125,8 +125,8 @@ static void test_receptance(void)
     }
     for (int k = 0; k < NA; k++)
         pos[k] = 2.5 * k + 17.375 * (k / 2) + 0.001 * k * k;
-    for (size_t k = 0; k < NA; k++)
-        pv_receptance_row(k, NA, pos, 1, NQ, q0, dq, H, A);
+    pv_err err = {0};
+    CHECK("receptances", pv_receptances(NA, pos, 1, NQ, q0, dq, H, A, NULL, NULL, &err) == 0, "%s", err.msg);
     double worst = 0, scale = 0;
     for (int k = 0; k < NA; k++)
         for (int l = 0; l < NA; l++) {
@@ -138,12 +138,24 @@ static void test_receptance(void)
             scale = pvt_max(scale, cabs(s));
         }
     CHECK("recurrence-against-direct", !pvt_bad(worst, 1e-12 * scale), "max |diff| %g of %g", worst, scale);
-    size_t one = 3;
-    pv_receptance_row(one, NA, pos, 0, NQ, q0, dq, H, A0);
+    pv_receptances(NA, pos, 0, NQ, q0, dq, H, A0, NULL, NULL, &err);
     int zeros = 1;
-    for (size_t l = 0; l < NA; l++)
-        zeros &= l == one ? A0[one + NA * l] == A[one + NA * l] : A0[one + NA * l] == 0;
+    for (size_t k = 0; k < NA; k++)
+        for (size_t l = 0; l < NA; l++)
+            zeros &= l == k ? A0[k + NA * l] == A[k + NA * l] : A0[k + NA * l] == 0;
     CHECK("no-cross-only-the-diagonal", zeros, "off-diagonal entries or another A_kk");
+    /* a train of equal cars repeats its distances: 4 cars of 4 axles (0, 2.5, 17.5, 20 in 25 m; one axle 1e-12 m
+     * off) have 32 distinct ones of the 136 pairs (5 within a car, 9 per car spacing), and pairs of equal
+     * distance get the same value */
+    double cars[16];
+    for (int k = 0; k < 16; k++)
+        cars[k] = 25.0 * (k / 4) + (double[]){0, 2.5, 17.5, 20}[k % 4] + (k == 5 ? 1e-12 : 0);
+    size_t nd = pv_receptance_distances(16, cars, 1);
+    CHECK("distances-of-equal-cars", nd == 32, "%zu distinct distances", nd);
+    double complex B[16 * 16];
+    pv_receptances(16, cars, 1, NQ, q0, dq, H, B, NULL, NULL, &err);
+    CHECK("equal-distance-equal-value", B[4 + 16 * 0] == B[8 + 16 * 4] && B[0 + 16 * 4] == B[4 + 16 * 8] &&
+          B[1 + 16 * 0] != B[0 + 16 * 1], "A(25 m) or A(-25 m) differ between pairs, or A(2.5) = A(-2.5)");
     /* the system (A + d I) x = b by elimination: residual to round-off */
     double complex M[NA * NA], x[NA], b[NA], d = 2e-9 + 1e-10 * I;
     for (int e = 0; e < NA * NA; e++)
