@@ -138,21 +138,56 @@ static void text_header(const pv_frame *f, const layout *l, int csv, int polar, 
     out("\n");
 }
 
+/* One element's line: its free axes' coordinates or names, then its value. */
+static void element_line(const pv_frame *f, const layout *l, const size_t *idx, uint64_t e, const char *sep,
+                         int polar, int digits, char *line, size_t len)
+{
+    size_t n = 0;
+    int first = 1;
+    char num[40];
+    for (int i = 0; i < l->naxes; i++) {
+        if (l->fixed[i] >= 0)
+            continue;
+        const pv_axis *ax = &l->ax[i];
+        if (ax->labels)
+            snprintf(num, sizeof num, "%s", ax->labels[idx[i]]);
+        else
+            put_num(num, sizeof num, digits, pv_axis_coord(ax, idx[i]));
+        n += (size_t)snprintf(line + n, len - n, "%s%s", first ? "" : sep, num);
+        first = 0;
+    }
+    const double *v = f->data;
+    if (f->dtype == PV_C128) {
+        double re = v[2 * e], im = v[2 * e + 1];
+        double vals[4] = {re, im, hypot(re, im), atan2(im, re)};
+        for (int k = 0; k < (polar ? 4 : 2); k++) {
+            put_num(num, sizeof num, digits, vals[k]);
+            n += (size_t)snprintf(line + n, len - n, "%s%s", first ? "" : sep, num);
+            first = 0;
+        }
+    } else {
+        put_num(num, sizeof num, digits, v[e]);
+        n += (size_t)snprintf(line + n, len - n, "%s%s", first ? "" : sep, num);
+    }
+    snprintf(line + (n < len - 2 ? n : len - 2), 2, "\n");
+}
+
 static void dump_text(const pv_frame *f, const layout *l, const pv_args *a, uint64_t index,
                       int nth)
 {
     int csv = pv_get_choice(a, "format") == 1, polar = pv_get_bool(a, "polar");
     int digits = (int)pv_get_int(a, "digits");
-    const char *sep = csv ? "," : " ";
-    int free_axes = 0;
-    for (int i = 0; i < l->naxes; i++)
+    int free_axes = 0, first_free = -1;
+    for (int i = 0; i < l->naxes; i++) {
         free_axes += l->fixed[i] < 0;
+        if (l->fixed[i] < 0 && first_free < 0)
+            first_free = i;
+    }
     if (nth > 0)
         out(csv ? "\n" : "\n\n");
     if (pv_get_bool(a, "header"))
         text_header(f, l, csv, polar, index);
     size_t idx[PV_MAX_AXES] = {0};
-    const double *v = f->data;
     int started_row = 0;
     for (uint64_t e = 0; e < f->count; e++) {
         /* idx is the multi-index of element e (axis 1 fastest). */
@@ -161,43 +196,11 @@ static void dump_text(const pv_frame *f, const layout *l, const pv_args *a, uint
             if (l->fixed[i] >= 0 && idx[i] != (size_t)l->fixed[i])
                 keep = 0;
         if (keep) {
-            int first_free = -1;
-            for (int i = 0; i < l->naxes && first_free < 0; i++)
-                if (l->fixed[i] < 0)
-                    first_free = i;
             if (!csv && free_axes >= 2 && started_row && idx[first_free] == 0)
                 out("\n");
             started_row = 1;
             char line[1024];
-            size_t n = 0;
-            int first = 1;
-            for (int i = 0; i < l->naxes; i++) {
-                if (l->fixed[i] >= 0)
-                    continue;
-                const pv_axis *ax = &l->ax[i];
-                char num[40];
-                if (ax->labels)
-                    snprintf(num, sizeof num, "%s", ax->labels[idx[i]]);
-                else
-                    put_num(num, sizeof num, digits, pv_axis_coord(ax, idx[i]));
-                n += (size_t)snprintf(line + n, sizeof line - n, "%s%s", first ? "" : sep, num);
-                first = 0;
-            }
-            char num[40];
-            if (f->dtype == PV_C128) {
-                double re = v[2 * e], im = v[2 * e + 1];
-                double vals[4] = {re, im, hypot(re, im), atan2(im, re)};
-                for (int k = 0; k < (polar ? 4 : 2); k++) {
-                    put_num(num, sizeof num, digits, vals[k]);
-                    n += (size_t)snprintf(line + n, sizeof line - n, "%s%s", first ? "" : sep,
-                                          num);
-                    first = 0;
-                }
-            } else {
-                put_num(num, sizeof num, digits, v[e]);
-                n += (size_t)snprintf(line + n, sizeof line - n, "%s%s", first ? "" : sep, num);
-            }
-            snprintf(line + (n < sizeof line - 2 ? n : sizeof line - 2), 2, "\n");
+            element_line(f, l, idx, e, csv ? "," : " ", polar, digits, line, sizeof line);
             out(line);
         }
         for (int i = 0; i < l->naxes; i++) {
@@ -298,6 +301,41 @@ static void npy_file(const pv_frame *f, const layout *l, const char *prefix, uin
     }
 }
 
+/* What main keeps across frames: format=npy to stdout holds its one frame
+ * until the stream shows it is alone. */
+typedef struct {
+    int npy, nth, have_held;
+    const char *prefix;
+    pv_frame held;
+    layout held_l;
+} dumping;
+
+/* One frame picked by frames=: dumped, written as a .npy file or held; 1 when held (kept). */
+static int dump_frame(dumping *d, pv_frame *f, const pv_args *a, uint64_t index)
+{
+    layout l = {0};
+    load_layout(&l, f, pv_get_string(a, "select"), index);
+    if (!d->npy) {
+        dump_text(f, &l, a, index, d->nth);
+    } else if (d->prefix) {
+        npy_file(f, &l, d->prefix, index);
+    } else if (d->have_held) {
+        pv_tool_fail(&tool, PV_ERR_USAGE,
+                     "format=npy on stdout holds one frame, and frame %llu is the second; "
+                     "give out=PREFIX or frames=N",
+                     (unsigned long long)index);
+    } else {
+        d->held = *f;
+        d->held_l = l;
+        d->have_held = 1;
+        d->nth++;
+        return 1;
+    }
+    d->nth++;
+    layout_free(&l);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     pv_args *a = pv_tool_start(&tool, argc, argv);
@@ -305,65 +343,34 @@ int main(int argc, char **argv)
     pv_frameset set;
     if (pv_frameset_parse(&set, pv_get_string(a, "frames"), &err) != 0)
         pv_tool_die(&tool, &err);
-    int npy = pv_get_choice(a, "format") == 2;
-    const char *prefix = pv_get_string(a, "out");
-    if (prefix && !npy)
+    dumping d = {.npy = pv_get_choice(a, "format") == 2, .prefix = pv_get_string(a, "out")};
+    if (d.prefix && !d.npy)
         pv_tool_fail(&tool, PV_ERR_USAGE, "out= is for format=npy; text goes to stdout");
-    if (npy && !prefix)
+    if (d.npy && !d.prefix)
         pv_tool_refuse_terminal_output(&tool);
     const char *name;
-    FILE *fp = pv_tool_open_input(&tool, a, &name);
-    pv_reader *r = pv_reader_new(fp, name);
-    const char *select = pv_get_string(a, "select");
-
-    pv_frame held = {0}; /* npy to stdout: the one frame, written once we know it is alone */
-    layout held_l = {0};
-    int have_held = 0, nth = 0;
+    FILE *fp;
+    pv_reader *r = pv_tool_open_input_reader(&tool, a, &name, &fp);
     pv_frame f;
     int rc = 0;
     while (!pv_frameset_done(&set, pv_reader_frames(r)) && (rc = pv_read(r, &f, &err)) > 0) {
         uint64_t index = pv_reader_frames(r) - 1;
-        if (!pv_frameset_has(&set, index)) {
+        if (!pv_frameset_has(&set, index) || !dump_frame(&d, &f, a, index))
             pv_frame_free(&f);
-            continue;
-        }
-        layout l = {0};
-        load_layout(&l, &f, select, index);
-        if (!npy) {
-            dump_text(&f, &l, a, index, nth);
-        } else if (prefix) {
-            npy_file(&f, &l, prefix, index);
-        } else if (have_held) {
-            pv_tool_fail(&tool, PV_ERR_USAGE,
-                         "format=npy on stdout holds one frame, and frame %llu is the second; "
-                         "give out=PREFIX or frames=N",
-                         (unsigned long long)index);
-        } else {
-            held = f;
-            held_l = l;
-            have_held = 1;
-            nth++;
-            continue;
-        }
-        nth++;
-        layout_free(&l);
-        pv_frame_free(&f);
     }
     if (rc < 0)
         pv_tool_die(&tool, &err);
-    if (have_held) {
-        int e = write_npy(stdout, &held, &held_l);
+    if (d.have_held) {
+        int e = write_npy(stdout, &d.held, &d.held_l);
         if (e)
             pv_tool_write_error(&tool, e, "<stdout>");
-        layout_free(&held_l);
-        pv_frame_free(&held);
+        layout_free(&d.held_l);
+        pv_frame_free(&d.held);
     }
-    if (nth == 0 && set.n)
+    if (d.nth == 0 && set.n)
         pv_tool_fail(&tool, PV_ERR_USAGE, "frames=%s: the stream has only %llu frames",
                      pv_get_string(a, "frames"), (unsigned long long)pv_reader_frames(r));
-    pv_reader_free(r);
-    if (fp != stdin)
-        fclose(fp);
+    pv_tool_close_reader(r, fp);
     pv_args_free(a);
     pv_tool_finish(&tool);
 }
