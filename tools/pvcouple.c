@@ -44,6 +44,7 @@ static const pv_param params[] = {
      "also solve with half the modes (components ux.half .. pf.half): pvifft's error.modes"},
     {"threads", PV_P_INT, "2", PV_U_NONE, 1, 64, NULL, "worker threads over q (each with its own plans)"},
     {"rcond_warn", PV_P_DOUBLE, "1e-13", PV_U_NONE, 0, 1, NULL, "warn when the system's condition estimate falls below"},
+    {"verbose", PV_P_BOOL, "n", PV_U_NONE, 1, 0, NULL, "progress on stderr even when it is not a terminal"},
 };
 
 static const pv_tool tool = {
@@ -422,6 +423,7 @@ int main(int argc, char **argv)
     memset(&S, 0, sizeof S);
     parse_embankment(a, &S.E);
     S.rwarn = pv_get_double(a, "rcond_warn");
+    int verbose = pv_get_bool(a, "verbose") ? 1 : 0;
     pv_frame fc, fr;
     int got, held = 0;
     while ((got = read_pair(rd, &fc, &fr, &err)) == 1) {
@@ -431,10 +433,12 @@ int main(int argc, char **argv)
         if (held == S.nth) {
             solve_block(&S, held);
             held = 0;
+            pv_tool_progress(&tool, verbose, (size_t)track.frames, (size_t)track.count + 1);
         }
     }
     if (got < 0) pv_tool_die(&tool, &err);
     if (held) solve_block(&S, held);
+    pv_tool_progress(&tool, verbose, (size_t)track.frames, (size_t)track.frames); /* (a shard ends below q.count) */
     if (!S.wk) pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: no ground frames in the stream", inname);
     if (pv_qtrack_finish(&track, 0, &err)) pv_tool_die(&tool, &err);
     pv_qtrack_free(&track);

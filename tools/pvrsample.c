@@ -29,6 +29,7 @@ static const pv_param params[] = {
     {"seed", PV_P_INT, "1", PV_U_NONE, 0, 1L << 40, NULL, "the phases' seed: the same seed, the same histories"},
     {"align", PV_P_CHOICE, "train", PV_U_NONE, 1, 0, "first|train",
      "window from -T/2 (first axle at its centre) or centred on the whole train's passage (as pvifft)"},
+    {"verbose", PV_P_BOOL, "n", PV_U_NONE, 1, 0, NULL, "progress on stderr even when it is not a terminal"},
     {"compress", PV_P_INT, "0", PV_U_NONE, 0, 9, NULL, "deflate level of the output (0: store)"},
 };
 
@@ -304,7 +305,7 @@ int main(int argc, char **argv)
         if (pv_write(wr, &out, &err))
             pv_tool_die(&tool, &err);
         pv_frame_free(&out);
-        pv_tool_progress(&tool, 0, (size_t)r + 1, (size_t)nreal);
+        pv_tool_progress(&tool, pv_get_bool(a, "verbose") ? 1 : 0, (size_t)r + 1, (size_t)nreal);
     }
     if (pv_writer_close(wr, &err))
         pv_tool_die(&tool, &err);

@@ -137,3 +137,14 @@ refuse trailing-stat 3 "stg.pv: $(at st.pv 1)" pvstat stg.pv
 run pvcat stg.pv
 expect trailing-cat 3 "stg.pv: $(at st.pv 1)"
 STREAMING=1 refuse trailing-dump 3 "stg.pv: $(at st.pv 1)" pvdump stg.pv
+
+# issue 21, item 9: the tools that can run for minutes report progress on
+# stderr when asked (verbose=y), and stay quiet on a file otherwise
+run pvcouple verbose=y k20.pv
+check couple-progress-when-asked sh -c "tr '\r' '\n' < '$T/err' | grep -q '^pvcouple: 64/64 (100%)\$'"
+run pvcouple k20.pv
+check couple-quiet-on-a-file sh -c "[ ! -s '$T/err' ]"
+run pvrsample roughness=r.txt realisations=3 verbose=y l16.pv l20.pv
+check samples-progress-when-asked sh -c "tr '\r' '\n' < '$T/err' | grep -q '^pvrsample: 3/3 (100%)\$'"
+run pvrsample roughness=r.txt realisations=3 l16.pv l20.pv
+check samples-quiet-on-a-file sh -c "[ ! -s '$T/err' ]"
