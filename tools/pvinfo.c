@@ -44,6 +44,7 @@ typedef struct {
     char part[32];
     int half; /* q.half=conj */
     pv_qtrack t;
+    double *q, dq; /* q by q.index, and q.dq: the grid's values, checked at the end */
 } qgroup;
 
 typedef struct {
@@ -69,14 +70,35 @@ static void track_q(qgroups *qs, const pv_frame *f, const char *name, uint64_t i
         g->fp = fp;
         snprintf(g->part, sizeof g->part, "%s", part);
         g->half = pv_meta_get(&f->meta, "q.half") != NULL;
+        g->q = NULL;
         pv_qtrack_init(&g->t, name);
     }
     char what[300];
     pv_err err = {0, ""};
     snprintf(what, sizeof what, "frame %llu", (unsigned long long)index);
-    if (pv_qtrack_add(&qs->g[i].t, &f->meta, what, NULL, &err)) {
+    pv_qframe qf;
+    qgroup *g = &qs->g[i];
+    if (pv_qtrack_add(&g->t, &f->meta, what, &qf, &err)) {
         printf("  PROBLEM: %s\n", err.msg);
         fprintf(stderr, "pvinfo: %s: %s\n", name, err.msg);
+        tot->problems++;
+        return;
+    }
+    if (!g->q)
+        g->q = pv_tool_alloc(&tool, (size_t)g->t.count, sizeof *g->q);
+    g->q[qf.index] = qf.q;
+    g->dq = qf.dq;
+}
+
+/* A whole grid's q values against its q.dq, as every reader checks them (pv_q_grid_check). */
+static void check_q_values(const qgroup *g, totals *tot)
+{
+    pv_err err = {0, ""};
+    double dq;
+    if (g->q && pv_qtrack_first_missing(&g->t) < 0 && pv_q_grid_check(g->q, g->t.count, g->dq, g->half, g->t.name,
+                                                                       &dq, &err)) {
+        printf("  PROBLEM: %s\n", err.msg);
+        fprintf(stderr, "pvinfo: %s\n", err.msg);
         tot->problems++;
     }
 }
@@ -102,8 +124,11 @@ static void report_q(qgroups *qs, totals *tot)
         if (bad) {
             fprintf(stderr, "pvinfo: %s\n", err.msg);
             tot->problems++;
+        } else {
+            check_q_values(&qs->g[i], tot);
         }
         pv_qtrack_free(&qs->g[i].t);
+        free(qs->g[i].q);
     }
     if (ncases > 1) {
         printf("  PROBLEM: q frames of %zu different cases in one stream (no tool combines them)\n", ncases);

@@ -103,6 +103,10 @@ refuse levels-small-dq 3 "disagrees with q.dq" pvrlevels roughness=r.txt small16
 refuse ifft-small-dq 3 "disagrees with q.dq" pvifft small20.pv
 pvcat set=q.dq=1e-8 c20.pv > csmall.pv
 refuse rough-small-dq 3 "disagrees with q.dq" pvrough train=ice3 csmall.pv
+run pvinfo small20.pv
+expect info-small-dq 3 "disagrees with q.dq"
+run pvinfo l20.pv
+expect info-whole-grid-ok 0
 
 # 5. Trailing bytes after a file's last frame: every reader names the byte
 # offset and the reason, the one-frame readers (forces=, static=, a
