@@ -335,6 +335,10 @@ static size_t open_inputs(const pv_args *a, int argc, input *in)
     return nin;
 }
 
+/* What the harmonics' streams may hold otherwise than the first: their load
+ * frequency and the cases kept by name (hydraulic=). */
+static const char *const harmonic_differ[] = {PV_KEY_LOAD_OMEGA, PV_KEY_HYDRAULIC, NULL};
+
 /* Checks that the inputs' frames of this step are one q of one grid; returns it. */
 static double lockstep_q(reference *ref, input *in, size_t nin, long frame_no, double *om)
 {
@@ -346,6 +350,9 @@ static double lockstep_q(reference *ref, input *in, size_t nin, long frame_no, d
         check_frame(ref, &in[i], frame_no, first);
         char what[300];
         snprintf(what, sizeof what, "%s frame %ld", in[i].name, frame_no);
+        if (first && i > 0 && pv_case_check(&in[0].f.meta, in[0].name, &in[i].f.meta, in[i].name, harmonic_differ,
+                                            &err))
+            pv_tool_die(&tool, &err); /* the harmonics of one train on one site */
         pv_qframe qf;
         if (pv_qtrack_add(&in[i].track, &in[i].f.meta, what, &qf, &err))
             pv_tool_die(&tool, &err);

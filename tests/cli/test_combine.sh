@@ -152,3 +152,11 @@ run pvrsample roughness=r.txt realisations=3 verbose=y l16.pv l20.pv
 check samples-progress-when-asked sh -c "tr '\r' '\n' < '$T/err' | grep -q '^pvrsample: 3/3 (100%)\$'"
 run pvrsample roughness=r.txt realisations=3 l16.pv l20.pv
 check samples-quiet-on-a-file sh -c "[ ! -s '$T/err' ]"
+
+# pvload's harmonics (one input per load frequency) load one site: a stream of
+# another soil or embankment as a harmonic is refused, naming the key
+pvkernel speed=100km/h symmetry=none window=14.4 nq=64 $small | pvcouple embankment=paper-stiff > c0.pv
+run pvload train=ice3 amp=1,0.1 phase=0,0 c0.pv c20.pv
+expect harmonics-one-site-ok 0
+STREAMING=1 refuse harmonics-other-soil 2 "c20soil.pv: not the case of c0.pv: soil." pvload train=ice3 amp=1,0.1 phase=0,0 c0.pv c20soil.pv
+STREAMING=1 refuse harmonics-other-embankment 2 "c20emb.pv: not the case of c0.pv: embankment." pvload train=ice3 amp=1,0.1 phase=0,0 c0.pv c20emb.pv
