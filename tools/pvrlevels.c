@@ -11,7 +11,6 @@
 #include "casemeta.h"
 #include "chainframe.h"
 #include "chainkeys.h"
-#include "cnum.h"
 #include "dynrun.h"
 #include "history.h"
 #include "qstream.h"
@@ -24,8 +23,8 @@
 static const char *const nominal[NB] = {"1",  "1.25", "1.6", "2",  "2.5", "3.15", "4",  "5",  "6.3", "8",
                                         "10", "12.5", "16",  "20", "25",  "31.5", "40", "50", "63",  "80"};
 static double band_centre(int b) { return pow(10.0, b / 10.0); }
-static double band_lo(int b) { return pow(10.0, b / 10.0 - 0.05); }
-static double band_hi(int b) { return pow(10.0, b / 10.0 + 0.05); }
+static double band_lo(int b) { return pv_third_octave_lo(b); }
+static double band_hi(int b) { return pv_third_octave_hi(b); }
 
 static const pv_param params[] = {
     {"roughness", PV_P_STRING, "fra6", PV_U_NONE, 1, 0, NULL,
@@ -81,21 +80,9 @@ static int band_energies(pv_dyn_run *D, size_t j, void *ctx, pv_err *err)
     int c = pv_axis_find_label(&D->ca.ax[0], uname);
     if (c < 0)
         return pv_fail(err, PV_ERR_FORMAT, "%s has no component %s", D->name, uname);
-    size_t nr = D->ca.ax[1].n, nh = D->ca.ax[2].n;
     R->omega = D->omega;
-    R->E = pv_tool_alloc(&tool, NB * nr * nh, sizeof *R->E);
-    for (long n = 0; n < D->nq; n++) {
-        double w = D->omega + D->q[n] * D->V, fr = fabs(w) / (2 * M_PI);
-        if (!(fr >= band_lo(0) && fr < band_hi(NB - 1))) /* outside 1-80 Hz (and no log of 0 made an int) */
-            continue;
-        int b = (int)floor(10 * log10(fr) + 0.5);
-        if (b >= 0 && b < NB && fr >= band_lo(b) && fr < band_hi(b))
-            for (size_t h = 0; h < nh; h++)
-                for (size_t r = 0; r < nr; r++) {
-                    double complex v = -I * w * pv_dyn_run_at(D, n, (size_t)c, r, h);
-                    R->E[b + NB * (r + nr * h)] += pv_cabs2(v) * D->dq / (2 * M_PI * D->V);
-                }
-    }
+    R->E = pv_tool_alloc(&tool, NB * D->ca.ax[1].n * D->ca.ax[2].n, sizeof *R->E);
+    pv_dyn_run_band_energies(D, (size_t)c, NB, R->E);
     return 0;
 }
 

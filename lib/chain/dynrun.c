@@ -2,11 +2,13 @@
 #include "dynrun.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "casecheck.h"
+#include "cnum.h"
 #include "chainkeys.h"
 #include "limits.h"
 
@@ -67,6 +69,26 @@ static int take_frame(pv_frame *f, const char *what, const pv_qframe *qf, void *
         tk->kept = 1;
     }
     return 0;
+}
+
+double pv_third_octave_lo(int b) { return pow(10.0, b / 10.0 - 0.05); }
+double pv_third_octave_hi(int b) { return pow(10.0, b / 10.0 + 0.05); }
+
+void pv_dyn_run_band_energies(const pv_dyn_run *R, size_t c, int nb, double *E)
+{
+    size_t nr = R->ca.ax[1].n, nh = R->ca.ax[2].n;
+    for (long n = 0; n < R->nq; n++) {
+        double w = R->omega + R->q[n] * R->V, fr = fabs(w) / (2 * M_PI);
+        if (!(fr >= pv_third_octave_lo(0) && fr < pv_third_octave_hi(nb - 1))) /* (no log of 0 made an int) */
+            continue;
+        int b = (int)floor(10 * log10(fr) + 0.5);
+        if (b >= 0 && b < nb && fr >= pv_third_octave_lo(b) && fr < pv_third_octave_hi(b))
+            for (size_t h = 0; h < nh; h++)
+                for (size_t r = 0; r < nr; r++) {
+                    double complex v = -I * w * pv_dyn_run_at(R, n, c, r, h);
+                    E[b + nb * (r + nr * h)] += pv_cabs2(v) * R->dq / (2 * M_PI * R->V);
+                }
+    }
 }
 
 int pv_dyn_run_read(pv_reader *rd, const char *name, const char *tool, pv_dyn_run *R, pv_err *err)

@@ -42,6 +42,18 @@ static inline double complex pv_dyn_run_at(const pv_dyn_run *R, long n, size_t c
     return pv_dyn_run_series(R, c, r, h)[(size_t)n * R->nval];
 }
 
+/* One-third-octave band b of the base-ten series: centre 10^(b/10) Hz,
+ * edges 10^(b/10 -+ 0.05) (b = 0: 1 Hz, b = 19: 80 Hz). */
+double pv_third_octave_lo(int b);
+double pv_third_octave_hi(int b);
+
+/* The band energies of the velocity of component c (a displacement) per m^2
+ * of roughness: E[b + nb (r + nr h)] += (1/2pi) sum_n |w_n L(q_n)|^2 dq / V
+ * over the q whose receiver frequency |w_n| / 2pi = |Omega + q_n V| / 2pi
+ * lies in band b (0 <= b < nb, pv_third_octave_lo/hi), per receiver r and
+ * case h; E (nb x receivers x cases) is added to. */
+void pv_dyn_run_band_energies(const pv_dyn_run *R, size_t c, int nb, double *E);
+
 /* Reads the file at path ("-": standard input) as pv_dyn_run_read does. */
 int pv_dyn_run_read_file(const char *path, const char *tool, pv_dyn_run *R, pv_err *err);
 

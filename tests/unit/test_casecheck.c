@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "casecheck.h"
+#include "dynrun.h"
 #include "harness.h"
 #include "qstream.h"
 #include "wheelrail.h"
@@ -177,8 +178,49 @@ static void test_receptance(void)
     free(H);
 }
 
+/* pvrlevels' band energies: a value whose receiver frequency lies in a band
+ * counts |w L|^2 dq / (2 pi V) there; one at w = 0 exactly, one above 80 Hz
+ * and the other component count nowhere. */
+static void test_band_energies(void)
+{
+    PVT_SUITE("band-energies");
+    enum { NQ = 5 };
+    pv_dyn_run R;
+    memset(&R, 0, sizeof R);
+    R.ca.ax[0].n = 2; /* components */
+    R.ca.ax[1].n = 1; /* receivers */
+    R.ca.ax[2].n = 1; /* cases */
+    R.nval = 2;
+    R.nq = NQ;
+    R.V = 25;
+    R.dq = 0.01;
+    R.omega = 2 * M_PI * 10; /* f = |10 + q V / 2 pi| */
+    double q[NQ] = {0, -2 * M_PI * 10 / 25, 2 * M_PI * 90 / 25, 2 * M_PI * 2.5 / 25, 2 * M_PI * 2.6 / 25};
+    double complex L[2 * NQ] = {0};
+    for (int n = 0; n < NQ; n++)
+        L[2 * n + 1] = 1e-6 * (n + 1) + 2e-6 * I; /* component 1 */
+    L[0] = 5; /* component 0: not asked */
+    R.q = q;
+    R.L = L;
+    double E[20] = {0};
+    pv_dyn_run_band_energies(&R, 1, 20, E);
+    double w0 = 2 * M_PI * 10, w3 = 2 * M_PI * 12.5, w4 = 2 * M_PI * 12.6, k = R.dq / (2 * M_PI * R.V);
+    double e10 = w0 * w0 * (1e-12 + 4e-12) * k; /* q = 0: 10 Hz, band 10 */
+    double e12 = (w3 * w3 * (16e-12 + 4e-12) + w4 * w4 * (25e-12 + 4e-12)) * k; /* 12.5 and 12.6 Hz: band 11 */
+    CHECK_CLOSE("band-10Hz", E[10], e10, 1e-14, 0);
+    CHECK_CLOSE("band-12.5Hz", E[11], e12, 1e-14, 0);
+    double rest = 0;
+    for (int b = 0; b < 20; b++)
+        rest += b == 10 || b == 11 ? 0 : fabs(E[b]);
+    CHECK("nothing-elsewhere", rest == 0, "%g outside bands 10 and 11 (w = 0 or 100 Hz counted)", rest);
+    CHECK("band-edges", fabs(pv_third_octave_lo(10) - 8.912509381337455) < 1e-12 &&
+          fabs(pv_third_octave_hi(19) - 89.12509381337456) < 1e-11, "%.16g %.16g", pv_third_octave_lo(10),
+          pv_third_octave_hi(19));
+}
+
 int main(void)
 {
+    test_band_energies();
     test_case_check();
     test_labels();
     test_q_grid();
