@@ -15,18 +15,19 @@ rec() { pvinfo "$1" | sed -n "s/^  meta: rough.receptance_$2=//p"; }
 # the receptance at the rail under a slow load: V = 0.05, 0.1, 0.2 m/s over 200 m of track
 for V in 0.05 0.1 0.2; do
     coupled speed=$V f0=20 window=$(calc '200 / v' v=$V) nq=512 > c$V.pv
-    pvrough train=single c$V.pv > f$V.pv
+    pvrough train=single load=152kN c$V.pv > f$V.pv
 done
 coupled speed=0.1 f0=-20 window=2000 nq=512 > cneg.pv
-pvrough train=single cneg.pv > fneg.pv
+pvrough train=single load=152kN cneg.pv > fneg.pv
 re1=$(rec f0.05.pv re); im1=$(rec f0.05.pv im); re2=$(rec f0.1.pv re); im2=$(rec f0.1.pv im)
 re4=$(rec f0.2.pv re); im4=$(rec f0.2.pv im); ren=$(rec fneg.pv re); imn=$(rec fneg.pv im)
 check receptance-passive gt "$im2" 0
 check receptance-real sh -c "awk -v a=$re2 -v b=$im2 -v c=$ren -v d=$imn 'BEGIN { m = sqrt(a * a + b * b); exit !((a - c) ^ 2 + (b + d) ^ 2 < 1e-20 * m * m) }'"
-# V -> 0: the change halves with V (first order), so the V = 0.05 m/s value is the stationary one to about 2 %
-check receptance-converges sh -c "awk -v a=$re1 -v b=$im1 -v c=$re2 -v d=$im2 -v e=$re4 -v f=$im4 'BEGIN {
+# V -> 0: the change falls as V^2 (second order: the observed order log2(d2/d1)
+# is 2.000, where first order would be 1), so the V = 0.05 m/s value is the stationary one to 2 %
+check receptance-converges-second-order sh -c "awk -v a=$re1 -v b=$im1 -v c=$re2 -v d=$im2 -v e=$re4 -v f=$im4 'BEGIN {
     d1 = sqrt((a - c) ^ 2 + (b - d) ^ 2); d2 = sqrt((c - e) ^ 2 + (d - f) ^ 2); m = sqrt(a * a + b * b)
-    exit !(d1 < 0.7 * d2 && d1 < 0.02 * m) }'"
+    p = log(d2 / d1) / log(2); exit !(d1 > 0 && p > 1.8 && p < 2.2 && d1 < 0.02 * m) }'"
 
 # the single axle against the closed form, with the Hertz spring pvrough reports
 F=$(pvdump select=quantity:F_abs,axle:a0 f0.1.pv | awk '!/^#/ && NF { print $NF }')
@@ -49,7 +50,7 @@ check coupled-differs sh -c '! cmp -s fn.txt fc.txt'
 
 # the chain to levels: twice the roughness (+6.02 dB) is +6.02 dB everywhere
 coupled speed=100km/h f0=20 window=14.4 nq=256 > c20.pv
-pvrough train=ice3 c20.pv > f20c.pv
+pvrough train=ice3 vehicle=custom unsprung=1800 contact=1.4e9 c20.pv > f20c.pv # one wheel over the grid
 pvload train=ice3 forces=f16c.pv c16.pv > l16.pv
 pvload train=ice3 forces=f20c.pv c20.pv > l20.pv
 printf '10m 30\n8m 29\n6.3m 28\n5m 27\n4m 26\n3.15m 25\n2.5m 24\n2m 23\n1.6m 22\n1.25m 21\n1m 20\n' > r1.txt
@@ -71,6 +72,11 @@ check levels-energy sh -c "awk -v e=$(cat eb.txt) 'NR == 1 { a = \$1 } NR == 2 {
     want = S1 * dW / V * a * a / V + S2 * dW / V * b * b / V; exit !(e > 0.999 * want && e < 1.001 * want) }' lines.txt"
 
 # misuse
+# a window of 200 m of track (7.2 s) holds no 193 m train: pairs 193 m apart would couple as 7 m apart
+coupled speed=100km/h f0=25 window=7.2 nq=128 > cshort.pv
+refuse window-shorter-than-twice-the-train 2 "the q grid repeats the track every 200 m" pvrough train=ice3 cshort.pv
+run pvrough train=ice3 cross=n cshort.pv
+expect window-short-uncoupled-ok 0
 refuse static-stream 2 "a harmonic load f0 != 0" sh -c 'pvkernel speed=100km/h nq=16 modes=1 accuracy=1 y=8 hydraulic=permeable | pvcouple embankment=paper-stiff | pvrough'
 refuse no-rail 2 "has no receiver 'wheel'" pvrough receiver=wheel c16.pv
 refuse wrong-train 2 "holds 32 axles; the train" pvload train=paper5 forces=f16c.pv c16.pv
@@ -111,9 +117,33 @@ check samples-expected-energy sh -c "awk -v e=$(cat eb.txt) -v s=$(cat es.txt) '
 pvstat measure=passage format=text S5.pv > sp.txt
 check samples-passage-measures sh -c "awk '\$1 == \"vz\" && \$2 == \"y8:z0\" { n++; if (!(\$7 > 0 && \$7 < 1e6)) bad++ } END { exit !(n == 5 && !bad) }' sp.txt"
 refuse samples-one-frequency 2 "at least two" pvrsample roughness=r1.txt l16.pv
-coupled speed=100km/h f0=25 window=7.2 nq=128 > c25.pv
-pvrough train=ice3 c25.pv > f25c.pv
+coupled speed=100km/h f0=25 window=28.8 nq=512 > c25.pv
+pvrough train=ice3 vehicle=custom unsprung=1800 contact=1.4e9 c25.pv > f25c.pv
 pvload train=ice3 forces=f25c.pv c25.pv > l25.pv
 refuse samples-other-window 2 "the same window=" pvrsample roughness=r1.txt l16.pv l25.pv
 refuse samples-not-dynamic 2 "pvrough's forces" pvrsample roughness=r1.txt plain.pv l20.pv
 refuse samples-bad-component 2 "is not one of" pvrsample roughness=r1.txt components=vw l16.pv l20.pv
+
+# issue 21, item 11: a unit-load train (single: 1 N) sets no Hertz spring; a
+# physical load does (load=), and the spring is Hertz's at that load
+refuse unit-load-hertz 2 "carries 1 N per axle, a unit load" pvrough train=single c16.pv
+refuse unit-load-file 2 "a unit load" sh -c 'printf "name tiny\n0 1N\n2.5 1N\n" > tiny.train; pvrough train=tiny.train vehicle=custom c16.pv'
+refuse load-and-contact 2 "give one" pvrough train=single load=152kN contact=1e9 c16.pv
+run pvrough train=single rigid=y c16.pv
+expect unit-load-rigid-ok 0
+run pvrough train=single contact=1.4e9 c16.pv
+expect unit-load-contact-ok 0
+kHs=$(pvrough train=single load=152kN c16.pv | pvinfo - | sed -n 's/^  meta: rough.vehicle=.*contact=//p')
+kHi=$(pvrough train=ice3 c16.pv | pvinfo - | sed -n 's/^  meta: rough.vehicle=.*contact=//p')
+check hertz-at-the-load-given sh -c "awk -v k=$kHs -v i=$kHi 'BEGIN {
+    want = 2 * 1.5 * exp(log(76000) / 3) / (4.57e-8 * exp(-0.149 * log(0.46)))
+    exit !((k - want) ^ 2 < 1e-24 * want * want && k == i && k > 2e9) }'"
+
+# issue 21, item 9: pvrough couples at most 2048 axles (its dense solve grows
+# as the cube: 9 s of CPU at 2048); each axle alone runs at any length; progress on stderr when asked
+awk 'BEGIN { print "name long"; for (i = 0; i < 2049; i++) printf "%.3f 150kN\n", 4.8 * i }' > long.train
+refuse axles-above-the-limit 2 "has 2049 axles: pvrough couples at most 2048" pvrough train=long.train vehicle=custom c16.pv
+run pvrough train=ice3 verbose=y c16.pv
+check progress-when-asked sh -c "tr '\r' '\n' < '$T/err' | grep -q '^pvrough: 68/68 (100%)\$'" # the ICE 3's 68 distinct axle distances
+run pvrough train=ice3 c16.pv
+check no-progress-on-a-file sh -c "[ ! -s '$T/err' ]"
