@@ -10,6 +10,7 @@
 #include "history.h"
 #include "qstream.h"
 #include "tool.h"
+#include "units.h"
 #include "passage.h"
 #include "vibmeasure.h"
 
@@ -483,11 +484,10 @@ static size_t sweep_receiver(const hist *h, const char *ra)
     if (!ra || !*ra)
         return 0;
     int j = pv_axis_find_label(&h->ca.ax[2], ra);
-    char *end;
-    long ix = strtol(ra, &end, 10);
+    long ix;
     if (j >= 0)
         return (size_t)j;
-    if (*end == '\0' && ix >= 0 && (size_t)ix < h->nr)
+    if (pv_parse_integer(ra, &ix) == 0 && ix >= 0 && (size_t)ix < h->nr)
         return (size_t)ix;
     pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receiver '%s'", h->where, ra);
 }

@@ -1,5 +1,6 @@
 /* pvdump's select= terms against the axes of one frame (select.h). */
 #include "select.h"
+#include "units.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,9 +12,8 @@ static int find_axis(const pv_axis *ax, int naxes, const char *spec)
     for (int i = 0; i < naxes; i++)
         if (strcmp(ax[i].label, spec) == 0)
             return i;
-    char *end;
-    long k = strtol(spec, &end, 10);
-    if (*spec && !*end && k >= 1 && k <= naxes)
+    long k;
+    if (pv_parse_integer(spec, &k) == 0 && k >= 1 && k <= naxes)
         return (int)k - 1;
     return -1;
 }
@@ -24,9 +24,7 @@ static long find_index(const pv_axis *ax, const char *what)
     long j = pv_axis_find_label(ax, what);
     if (j >= 0)
         return j;
-    char *end;
-    j = strtol(what, &end, 10);
-    if (!*what || *end || j < 0 || (size_t)j >= ax->n)
+    if (pv_parse_integer(what, &j) != 0 || j < 0 || (size_t)j >= ax->n)
         return -1;
     return j;
 }

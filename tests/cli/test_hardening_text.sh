@@ -126,3 +126,10 @@ check disp-unfollowed-in-header has "$T/out" "# not followed:"
 # a saturated site has no count: said so, its peaks from the slowest as before
 run pvdisp soil=paper nf=3
 check disp-saturated-not-counted has "$T/out" "not counted: the half-space is saturated"
+
+# ---- 5. Integers typed by hand (select= indices): [+-]digits, nothing around (strtol took ' 1').
+pvgen n1=4 n2=3 labels2=ux,uy,uz label2=component dtype=c128 > c3.pv
+refuse select-index-blank 2 "no ' 1' on axis 2" pvdump 'select=component: 1' c3.pv
+refuse select-axis-blank 3 "no axis ' 2'" pvdump 'select= 2:1' c3.pv
+run pvdump select=component:1 c3.pv
+expect select-index-plain 0
