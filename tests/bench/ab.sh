@@ -6,7 +6,8 @@
 # built there (nothing of this worktree is touched). Runs alternate, base
 # first in odd pairs and this build first in even ones; each row prints both
 # medians and the median of the pairs' ratios this/base (< 1: faster here).
-# PAIRS (default 3) sets the pairs. BASE=none skips the A/B block.
+# PAIRS (default 3) sets the pairs. BASE=none skips the A/B block. AB_ROWS=all
+# adds the roughness spectrum of pipeline.sh (a few minutes per pair).
 . "$(dirname "$0")/lib.sh"
 pairs=${PAIRS:-3}
 base_rev=${BASE:-HEAD~1}
@@ -71,7 +72,19 @@ per_solve() {
 couple16() { per_solve g16.pv "$1"; }
 couple64() { per_solve g64.pv "$1"; }
 
+# the roughness spectrum of pipeline.sh: ICE 3 on mezher2016 at 200 km/h, 13 load frequencies
+spectrum() {
+    wall "$1" sh -c 'for f in 4 5 6.3 8 10 12.5 16 20 25 31.5 40 50 63; do
+        fmax=$(awk -v f=$f "BEGIN { g = f < 10 ? 10 : f; printf \"%.6g\", 1.2 * g * (200 / 3.6) / 50 }")
+        pvkernel soil=mezher2016 speed=200km/h f0=$f window=7.2 fmax=$fmax modes=8 accuracy=1 y=8,16,32,64 \
+            hydraulic=permeable threads=2 | pvcouple embankment=paper-stiff > rc$f.pv
+        pvrough train=ice3 rc$f.pv > rf$f.pv && pvload train=ice3 forces=rf$f.pv rc$f.pv > rl$f.pv || exit 1
+    done; pvrlevels roughness=fra6+cnossos-m rl*.pv'
+}
+
 pair "Figure 5 at tol=1e-3 (goal <= 2 s)" s 1 fig5
 pair "kernel evaluations per core (a rate: > 1 faster; goal 5e6/s)" /s 1 evals
 pair "pvcouple per q and case, 16 modes" ms 1000 couple16
 pair "pvcouple per q and case, 64 modes" ms 1000 couple64
+[ "${AB_ROWS:-}" = all ] && pair "roughness spectrum, 13 load frequencies" s 1 spectrum
+exit 0
