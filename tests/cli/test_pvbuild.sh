@@ -54,6 +54,33 @@ check long-foundation-averages lt "$(calc 'b / a' a="$a" b="$b")" 0.75
 m=$(pvinfo longf.pv | grep -c 'building.passage=J0(w a/V)')
 check passage-on-for-constant-loads test "$m" -eq 1
 
+# the passage average against its definition: for constant loads u(x, t) =
+# u(0, t - x/V), so a 20 m foundation's motion is the mean of the receiver's
+# own history at 32 Gauss-Chebyshev shifts x_j/V (linear interpolation, the
+# record continued anti-periodically: c(t + T) = -c(t)); agrees to 3e-7
+pvifft components=vz pad=64 warn=n < <(pvkernel speed=100km/h modes=4 nq=128 window=8 accuracy=1 y=16 \
+    hydraulic=permeable tol=5e-2 | pvcouple embankment=paper-stiff | pvload train=paper5) > fine.pv
+pvbuild length=20 width=1 y0=16 nodes=1 at=foundation fine.pv > pass.pv
+pvdump digits=17 select=receiver:y16:z0 fine.pv | awk '!/^#/ { print $1, $4 }' > u.txt
+pvdump digits=17 select=receiver:y16:z0 pass.pv | awk '!/^#/ { print $4 }' > p.txt
+e=$(paste u.txt p.txt | awk -v a=10 -v V=27.777777777777779 -v n=32 '{ t[NR - 1] = $1; u[NR - 1] = $2; p[NR - 1] = $3; N = NR }
+    END { dt = t[1] - t[0]; pi = atan2(0, -1); m = 0; e = 0
+        for (i = 0; i < N; i++) {
+            s = 0
+            for (j = 1; j <= n; j++) {
+                x = (i * dt - a * cos((2 * j - 1) * pi / (2 * n)) / V) / dt; sg = 1
+                while (x < 0) { x += N; sg = -sg }
+                while (x >= N) { x -= N; sg = -sg }
+                k = int(x); f = x - k; k1 = k + 1; s1 = 1
+                if (k1 >= N) { k1 -= N; s1 = -1 }
+                s += sg * ((1 - f) * u[k] + f * s1 * u[k1])
+            }
+            d = s / n - p[i]; if (d < 0) d = -d; if (d > e) e = d
+            au = u[i] < 0 ? -u[i] : u[i]; if (au > m) m = au
+        }
+        if (N > 1000 && m > 0) printf "%.6g\n", e / m }')
+check passage-is-the-moving-fields-average lt "$e" 1e-5
+
 # a storey without resonance: exactly storey dB below the ground floor
 pvbuild width=8 length=12 mass=2e5 f0=0 storeys=2 floor=0 ff.pv > g0.pv
 pvbuild width=8 length=12 mass=2e5 f0=0 storeys=2 floor=1 storey=-3 ff.pv > g1.pv
