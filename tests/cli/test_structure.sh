@@ -6,31 +6,10 @@
 suite=structure
 . "$(dirname "$0")/lib.sh"
 
-# Tolerated while other branches shorten them (issue 22: pvassess, pvrlevels,
-# pvrough, pvrsample, pvload, pvdump, pvdisp, pvstat's print_text,
-# train.c's pv_train_parse, cli.c's parse_list, track/layer.c's columns and
-# ctx_init). THIS LIST MUST BE EMPTY once those branches are merged; a listed
-# function that no longer exceeds its limit fails the suite, so that the
-# list cannot go stale: delete its line with the change that shortens it.
-tolerated="
-tools/pvassess.c read_row
-tools/pvassess.c main
-tools/pvassess.c print_table
-tools/pvrlevels.c main
-tools/pvrough.c main
-tools/pvrsample.c main
-tools/pvload.c loaded_frame
-tools/pvload.c main
-tools/pvload.c set_reference
-tools/pvdump.c main
-tools/pvdump.c dump_text
-tools/pvdisp.c main
-tools/pvstat.c print_text
-lib/load/train.c pv_train_parse
-lib/cli/cli.c parse_list
-lib/track/layer.c columns
-lib/track/layer.c ctx_init
-"
+# Functions tolerated over the limit, one "FILE NAME" a line: none. A
+# function added here must say why in its commit; a listed function that no
+# longer exceeds its limit fails the suite, so that the list cannot go stale.
+tolerated=""
 
 if ! ctags --version 2>/dev/null | grep -q 'Universal Ctags'; then
     fail universal-ctags "universal-ctags is not installed (Debian: apt-get install universal-ctags; .ci/deps)"
