@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "casecheck.h"
 #include "casemeta.h"
 #include "chainframe.h"
 #include "chainkeys.h"
@@ -466,7 +467,17 @@ typedef struct {
     size_t n, nh;
     char **hyd;
     char *comp, *recv;
+    double ry, rz;     /* the receiver's position in the first run */
+    pv_meta site;      /* the first run's case: what every run must share */
+    char first[300];   /* its name in messages */
 } sweep;
+
+/* What the runs of a sweep may differ in: the load (speed, frequency) and its
+ * harmonics, what pvifft chose for each, and the receivers and cases each
+ * holds (the receiver and the cases are found by name and checked). The
+ * site, embankment, track and train are the first run's. */
+static const char *const sweep_differ[] = {"load.", "harmonic.", "ifft.", PV_KEY_Q_HALF, PV_KEY_HYDRAULIC,
+                                           PV_KEY_RECEIVERS_Y, PV_KEY_RECEIVERS_Z, NULL};
 
 /* receiver= by name or index; the first receiver by default. */
 static size_t sweep_receiver(const hist *h, const char *ra)
@@ -493,8 +504,16 @@ static void sweep_check_run(sweep *sw, const hist *h, const char *cname, size_t 
         sw->hyd = pv_tool_alloc(&tool, h->nh, sizeof *sw->hyd);
         for (size_t i = 0; i < h->nh; i++)
             sw->hyd[i] = pv_tool_strdup(&tool, h->ca.ax[3].labels[i]);
+        sw->ry = h->y[r];
+        sw->rz = h->z[r];
+        if (pv_meta_copy_case(&sw->site, &h->f.meta, NULL, 0))
+            pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
+        snprintf(sw->first, sizeof sw->first, "%s", h->where);
         return;
     }
+    pv_err err = {0};
+    if (pv_case_check(&sw->site, sw->first, &h->f.meta, h->where, sweep_differ, &err))
+        pv_tool_die(&tool, &err);
     if (h->nh != sw->nh)
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: %zu hydraulic cases, the first run has %zu", h->where,
                      h->nh, sw->nh);
@@ -505,6 +524,9 @@ static void sweep_check_run(sweep *sw, const hist *h, const char *cname, size_t 
     if (strcmp(sw->recv, h->ca.ax[2].labels[r]) != 0)
         pv_tool_fail(&tool, PV_ERR_FORMAT, "%s: receiver '%s' where the first run has '%s'", h->where,
                      h->ca.ax[2].labels[r], sw->recv);
+    if (!pv_same_number(h->y[r] + 1, sw->ry + 1, 1e-9) || !pv_same_number(h->z[r] + 1, sw->rz + 1, 1e-9))
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%s: receiver '%s' is at y = %g, z = %g; in %s at y = %g, z = %g",
+                     h->where, sw->recv, h->y[r], h->z[r], sw->first, sw->ry, sw->rz);
 }
 
 /* One row: this run's value per hydraulic case at one receiver. */
@@ -599,6 +621,7 @@ static void sweep_free(sweep *sw)
     free(sw->hyd);
     free(sw->comp);
     free(sw->recv);
+    pv_meta_free(&sw->site);
 }
 
 /* ---- the run ---- */

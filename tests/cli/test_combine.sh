@@ -160,3 +160,25 @@ run pvload train=ice3 amp=1,0.1 phase=0,0 c0.pv c20.pv
 expect harmonics-one-site-ok 0
 STREAMING=1 refuse harmonics-other-soil 2 "c20soil.pv: not the case of c0.pv: soil." pvload train=ice3 amp=1,0.1 phase=0,0 c0.pv c20soil.pv
 STREAMING=1 refuse harmonics-other-embankment 2 "c20emb.pv: not the case of c0.pv: embankment." pvload train=ice3 amp=1,0.1 phase=0,0 c0.pv c20emb.pv
+
+# 1e. pvstat measure=sweep: runs of one site, train and receiver at several
+# speeds; a run of another soil, embankment or train (or the receiver moved)
+# is refused, naming the key
+sweep_run() { # sweep_run SPEED [pvkernel keys] [-- pvload train]: a history at receiver y=8
+    local v=$1 tr=ice3
+    shift
+    case "${1:-}" in train=*) tr=${1#train=}; shift ;; esac
+    pvkernel speed=$v window=14.4 nq=64 $small "$@" | pvcouple embankment=paper-stiff | pvload train=$tr |
+        pvifft components=vz 2>/dev/null
+}
+sweep_run 100km/h > s100.pv
+sweep_run 150km/h > s150.pv
+sweep_run 150km/h soil=notes > s150soil.pv
+sweep_run 150km/h train=thalys > s150train.pv
+sweep_run 150km/h y=9 > s150y.pv
+run pvstat measure=sweep format=text s100.pv s150.pv
+expect sweep-one-site-ok 0
+check sweep-two-rows test "$(grep -vc '^#' "$T/out")" = 2
+refuse sweep-other-soil 2 "s150soil.pv frame 0: not the case of s100.pv frame 0: soil." pvstat measure=sweep s100.pv s150soil.pv
+refuse sweep-other-train 2 "not the case of s100.pv frame 0: train.name=thalys" pvstat measure=sweep s100.pv s150train.pv
+refuse sweep-receiver-moved 2 "s150y.pv frame 0: receiver" pvstat measure=sweep s100.pv s150y.pv
