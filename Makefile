@@ -8,11 +8,11 @@ PREFIX  ?= /usr/local
 VARIANT ?= rel
 B       := build/$(VARIANT)
 
-PKGS := fftw3 lapacke openblas zlib
+PKGS := fftw3 lapacke openblas zlib sndfile mseed
 PKG_MISSING := $(shell for p in $(PKGS); do pkg-config --exists $$p 2>/dev/null || echo $$p; done)
 ifneq ($(strip $(PKG_MISSING)),)
 ifeq ($(filter clean,$(MAKECMDGOALS)),)
-$(error missing build dependencies: $(PKG_MISSING). On Debian: apt-get install pkg-config libfftw3-dev liblapacke-dev libopenblas-dev zlib1g-dev)
+$(error missing build dependencies: $(PKG_MISSING). On Debian: apt-get install pkg-config libfftw3-dev liblapacke-dev libopenblas-dev zlib1g-dev libsndfile1-dev libmseed-dev)
 endif
 endif
 
@@ -25,7 +25,7 @@ CFLAGS   ?= $(OPT) -g
 # The library's layers, lowest first (docs/ARCHITECTURE.md): each folder of
 # lib/ is one archive, and a folder includes only from the layers that
 # tests/layers.sh allows it (make check fails on a wrong-way include).
-LAYERS      := base frames ground track load measure signal chain cli
+LAYERS      := base frames record ground track load measure signal chain cli
 PV_CPPFLAGS := -D_XOPEN_SOURCE=700 $(LAYERS:%=-Ilib/%) $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PV_CFLAGS   := -std=c11 -Wall -Wextra
 # Libraries by need: only the tools that do linear algebra link OpenBLAS and
@@ -33,9 +33,12 @@ PV_CFLAGS   := -std=c11 -Wall -Wextra
 LIBS_BASE   := $(shell pkg-config --libs zlib 2>/dev/null) -lm -lpthread
 LIBS_FFT    := $(shell pkg-config --libs fftw3 2>/dev/null)
 LIBS_LA     := $(shell pkg-config --libs lapacke openblas 2>/dev/null)
+LIBS_REC    := $(shell pkg-config --libs sndfile mseed 2>/dev/null)
 LA_TOOLS    := pvkernel pvcouple pvdisp
 FFT_TOOLS   := pvifft pvstat pvassess pvrlevels pvrsample
-PV_LDLIBS   := $(LIBS_LA) $(LIBS_FFT) $(LIBS_BASE)
+# measured records: only the tools that read or write WAV/FLAC and MiniSEED link libsndfile and libmseed
+REC_TOOLS   := pvimport pvexport
+PV_LDLIBS   := $(LIBS_LA) $(LIBS_FFT) $(LIBS_REC) $(LIBS_BASE)
 SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 PV_VARIANT_CFLAGS :=
 PV_VARIANT_LDFLAGS :=
@@ -122,7 +125,7 @@ $(foreach l,$(LAYERS),$(eval $(call layer_archive,$(l))))
 $(TOOLS): $(B)/bin/%: $(B)/tools/%.o $(LIBPV)
 	@mkdir -p $(dir $@)
 	$(CC) $(PV_VARIANT_LDFLAGS) $(LDFLAGS) $^ $(if $(filter $*,$(LA_TOOLS)),$(LIBS_LA)) \
-	    $(if $(filter $*,$(FFT_TOOLS)),$(LIBS_FFT)) $(LIBS_BASE) $(LDLIBS) -o $@
+	    $(if $(filter $*,$(FFT_TOOLS)),$(LIBS_FFT)) $(if $(filter $*,$(REC_TOOLS)),$(LIBS_REC)) $(LIBS_BASE) $(LDLIBS) -o $@
 
 $(TESTS): $(B)/tests/%: $(B)/tests/unit/%.o $(LIBPV)
 	@mkdir -p $(dir $@)

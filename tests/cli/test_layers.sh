@@ -11,6 +11,7 @@ suite=layers
 declare -A allowed=(
     [base]="base"
     [frames]="base frames"
+    [record]="base frames record"
     [ground]="base frames ground"
     [track]="base frames ground track"
     [load]="base frames load"
@@ -50,7 +51,7 @@ check includes-were-read test "$n" -gt 50
 
 # The compiled physics: no reference to the command line or the tool runtime.
 arch=$(dirname "${PV_BIN:-$top/build/rel/bin}")/lib
-for l in ground track load measure signal frames base; do
+for l in ground track load measure signal record frames base; do
     a=$arch/libpv$l.a
     [ -f "$a" ] || { fail "archive-$l" "no $a"; continue; }
     u=$(nm -u "$a" 2>/dev/null | awk '{ print $NF }' | grep -E '^pv_(tool|args|usage|get_)' | sort -u | tr '\n' ' ')
@@ -66,6 +67,12 @@ for t in pvkernel pvcouple; do
 done
 for t in pvcat pvdump pvgen pvinfo pvload pvkernel pvcouple; do
     check "no-fftw/$t" sh -c "! ldd \"\$(command -v $t)\" | grep -q fftw"
+done
+for t in pvcat pvdump pvgen pvinfo pvload pvifft pvstat pvassess pvkernel pvcouple; do
+    check "no-sndfile-mseed/$t" sh -c "! ldd \"\$(command -v $t)\" | grep -q -e libsndfile -e libmseed"
+done
+for t in pvimport pvexport; do
+    check "sndfile-mseed/$t" sh -c "ldd \"\$(command -v $t)\" | grep -q libsndfile && ldd \"\$(command -v $t)\" | grep -q libmseed"
 done
 
 # Every shell script of the suite and the recipes parses: a sourced lib.sh
