@@ -94,6 +94,7 @@ typedef struct {
     char **names;
     double *y, *z;
     char hyd[64];
+    int hyd_measured; /* hyd is a measured passage's, until a prediction names the case */
 } layout;
 
 static void read_row(const pv_timetable_row *row, const char *comp, const char *recv, const char *hyd, double gain,
@@ -108,9 +109,12 @@ static void read_row(const pv_timetable_row *row, const char *comp, const char *
     if (pv_history_load(&h, tool.name, &err))
         pv_tool_die(&tool, &err);
 
-    /* the hydraulic case */
+    /* the hydraulic case; a measured passage (pvimport's frame: record.file,
+     * one hydraulic entry) stands in for a prediction in whichever case the
+     * predictions are assessed (docs/MEASURED.md) */
+    int measured = pv_meta_get(&h.f.meta, "record.file") && h.nh == 1;
     size_t k = 0;
-    if (hyd && *hyd) {
+    if (hyd && *hyd && !measured) {
         int j = pv_axis_find_label(&h.ca.ax[3], hyd);
         if (j < 0) {
             char have[200];
@@ -137,10 +141,16 @@ static void read_row(const pv_timetable_row *row, const char *comp, const char *
         if (L->nr == 0)
             pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receiver in the ground (z >= 0): name some with receiver=",
                          h.where);
+    }
+    if (!measured && (!L->hyd[0] || L->hyd_measured)) {
         snprintf(L->hyd, sizeof L->hyd, "%s", h.ca.ax[3].labels[k]);
-    } else if (strcmp(h.ca.ax[3].labels[k], L->hyd)) {
+        L->hyd_measured = 0;
+    } else if (!measured && strcmp(h.ca.ax[3].labels[k], L->hyd)) {
         pv_tool_fail(&tool, PV_ERR_USAGE, "%s: hydraulic case '%s', the first passage's '%s' (name one with "
                      "hydraulic=)", h.where, h.ca.ax[3].labels[k], L->hyd);
+    } else if (measured && !L->hyd[0]) {
+        snprintf(L->hyd, sizeof L->hyd, "%s", h.ca.ax[3].labels[0]);
+        L->hyd_measured = 1;
     }
     /* (checked before anything is allocated: a refusal leaves nothing behind) */
     for (size_t i = 0; i < L->nr; i++) {

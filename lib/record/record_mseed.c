@@ -103,9 +103,11 @@ static int scan(pv_record *r, chan_scan *cs, pv_err *err)
     MSFileParam *fp = NULL;
     MSRecord *msr = NULL;
     long recno = 0;
+    off_t pos = 0, end = 0;
     int rc, fail = 0;
-    while ((rc = ms_readmsr_r(&fp, &msr, r->path, 0, NULL, NULL, 0, 0, 0)) == MS_NOERROR) {
+    while ((rc = ms_readmsr_r(&fp, &msr, r->path, 0, &pos, NULL, 0, 0, 0)) == MS_NOERROR) {
         recno++;
+        end = pos + msr->reclen;
         if (msr->samplecnt <= 0)
             continue;
         char src[60];
@@ -121,6 +123,13 @@ static int scan(pv_record *r, chan_scan *cs, pv_err *err)
     if (!fail && rc != MS_ENDOFFILE)
         fail = ms_error(r, rc, recno + 1, err) || 1;
     ms_readmsr_r(&fp, &msr, NULL, 0, NULL, NULL, 0, 0, 0);
+    FILE *f = fail ? NULL : fopen(r->path, "rb");
+    if (f && !fseeko(f, 0, SEEK_END) && ftello(f) > end)
+        fail = pv_fail(err, PV_ERR_FORMAT, "%s: record %ld: %lld bytes after record %ld are not a whole record "
+                       "(truncated?)%s%s", r->path, recno + 1, (long long)(ftello(f) - end), recno,
+                       ms_diag[0] ? ": " : "", ms_diag) || 1;
+    if (f)
+        fclose(f);
     if (!fail && r->nch == 0)
         fail = pv_fail(err, PV_ERR_FORMAT, "%s: no MiniSEED record with samples", r->path) || 1;
     return fail ? -1 : 0;

@@ -73,6 +73,35 @@ static void describe(pv_record *r, int format)
                                                                                           : "sndfile");
 }
 
+/* A WAV whose data chunk is shorter than its header says: libsndfile
+ * reads what is there as if it were all, so the sizes are compared here. */
+static int wav_truncated(const pv_record *r, pv_err *err)
+{
+    FILE *fp = fopen(r->path, "rb");
+    if (!fp)
+        return pv_fail(err, PV_ERR_USAGE, "cannot open %s", r->path);
+    unsigned char h[12];
+    int rc = 0;
+    if (fread(h, 1, 12, fp) == 12 && !memcmp(h, "RIFF", 4) && !memcmp(h + 8, "WAVE", 4) && !fseek(fp, 0, SEEK_END)) {
+        long size = ftell(fp), off = 12;
+        for (int k = 0; k < 64 && off + 8 <= size; k++) {
+            unsigned char c[8];
+            if (fseek(fp, off, SEEK_SET) || fread(c, 1, 8, fp) != 8)
+                break;
+            unsigned long len = c[4] | (unsigned long)c[5] << 8 | (unsigned long)c[6] << 16 | (unsigned long)c[7] << 24;
+            if (!memcmp(c, "data", 4)) {
+                if (len != 0xFFFFFFFFul && len != 0 && (unsigned long)(size - off - 8) < len)
+                    rc = pv_fail(err, PV_ERR_FORMAT, "%s: truncated: the data chunk holds %ld of the %lu bytes its "
+                                 "header gives", r->path, size - off - 8, len);
+                break;
+            }
+            off += 8 + (long)len + (long)(len & 1);
+        }
+    }
+    fclose(fp);
+    return rc;
+}
+
 int pv_rec_sndfile_open(pv_record *r, const pv_rec_opts *o, pv_err *err)
 {
     (void)o;
@@ -104,5 +133,9 @@ int pv_rec_sndfile_open(pv_record *r, const pv_rec_opts *o, pv_err *err)
     for (size_t c = 0; c < r->nch; c++)
         snprintf(r->name[c], PV_REC_NAME_MAX, "%zu", c + 1);
     describe(r, info.format);
+    if (wav_truncated(r, err)) {
+        snd_close(r);
+        return -1;
+    }
     return 0;
 }
