@@ -79,7 +79,7 @@ BENCHES   := $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 VERSION_H := $(B)/pv_version.h
 VERSION_OBJ := $(patsubst %.c,$(B)/%.o,$(shell grep -l PV_VERSION /dev/null $(LIB_SRC) $(TOOL_SRC) $(TEST_SRC) $(BENCH_SRC) 2>/dev/null))
 
-.PHONY: all tools tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness examples examples-quick fuzz install clean version FORCE
+.PHONY: all tools tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness measured examples examples-quick fuzz install clean version FORCE
 .DELETE_ON_ERROR:
 
 # bin/ holds copies of the release tools; install -C -m 755 copies only what
@@ -177,6 +177,10 @@ assess: all
 # ground vibration from rail roughness (examples/roughness; SITES=, SPEEDS=)
 roughness: all
 	@$(MAKE) --no-print-directory -C examples/roughness
+
+# a measured record beside a prediction (examples/measured; MEASURED= a record of your own)
+measured: all
+	@$(MAKE) --no-print-directory -C examples/measured
 
 # the worked studies of examples/ (examples/README.md), each into its out/ (QUICK=1: out-quick/)
 examples examples-quick: all

@@ -4,7 +4,8 @@
  * 1e-4 relative rate tolerance, as libmseed's own defaults) and that the
  * channels start together at one rate with one sample count; then each
  * channel is decoded record by record from its own pass over the file, so
- * memory holds one record per channel. libmseed's diagnostics (a failed
+ * memory holds one record per channel. Every record must start where the
+ * last ended: bytes between records or after the last are an error. libmseed's diagnostics (a failed
  * Steim integrity check, a short read) are errors, never warnings on the
  * side: its log goes to a buffer that the error message quotes. */
 #include "record.h"
@@ -105,8 +106,17 @@ static int scan(pv_record *r, chan_scan *cs, pv_err *err)
     long recno = 0;
     off_t pos = 0, end = 0;
     int rc, fail = 0;
-    while ((rc = ms_readmsr_r(&fp, &msr, r->path, 0, &pos, NULL, 0, 0, 0)) == MS_NOERROR) {
+    /* libmseed 2 prints a record it cannot parse with ms_parse_raw, which
+     * loops forever on a blockette chain that points back at itself (found
+     * by fuzz_mseed): so non-data is skipped by libmseed and refused here,
+     * every record having to start where the last ended */
+    while ((rc = ms_readmsr_r(&fp, &msr, r->path, 0, &pos, NULL, 1, 0, 0)) == MS_NOERROR) {
         recno++;
+        if (pos != end) {
+            fail = pv_fail(err, PV_ERR_FORMAT, "%s: %lld bytes at byte %lld are not a MiniSEED record", r->path,
+                           (long long)(pos - end), (long long)end) || 1;
+            break;
+        }
         end = pos + msr->reclen;
         if (msr->samplecnt <= 0)
             continue;
@@ -159,7 +169,7 @@ static int next_sample(pv_record *r, ms_state *s, size_t c, double *x, pv_err *e
     chan_stream *cs = &s->ch[c];
     while (!cs->msr || cs->next >= cs->msr->numsamples) {
         ms_diag[0] = '\0';
-        int rc = ms_readmsr_r(&cs->fp, &cs->msr, r->path, 0, NULL, NULL, 0, 1, 0);
+        int rc = ms_readmsr_r(&cs->fp, &cs->msr, r->path, 0, NULL, NULL, 1, 1, 0); /* skipping: scan's contiguity */
         if (rc != MS_NOERROR)
             return rc == MS_ENDOFFILE ? pv_fail(err, PV_ERR_FORMAT, "%s: channel %s ends early", r->path, r->name[c])
                                       : ms_error(r, rc, -1, err);

@@ -11,7 +11,7 @@ suite=examples
 set -o pipefail
 bin=${PV_BIN:-$(dirname "$(command -v pvkernel)")}
 
-STUDIES="fig5 speed-sweep harmonic-doppler pore-pressure-depth custom-train custom-soil layered-site ledsgard assessment roughness"
+STUDIES="fig5 speed-sweep harmonic-doppler pore-pressure-depth custom-train custom-soil layered-site ledsgard assessment roughness measured"
 
 # run_study NAME: runs examples/NAME with QUICK=1 into $T/NAME, its output in
 # $T/NAME.log, make's status in $T/NAME.rc
@@ -178,6 +178,21 @@ check assessment/kbftr-paper-8m between "$(cellv "$d/report-paper.txt" "KB_FTr n
 check assessment/vdv-paper-8m between "$(cellv "$d/report-paper.txt" "VDV day" 1)" 0.085 0.10
 check assessment/din-verdicts sh -c "grep -q '^verdict day .*NOT MET  *met  *met\$' '$d/report-paper.txt' && ! grep -A30 'DIN 4150-2' '$d/report-mezher2016.txt' | grep -m2 '^verdict' | grep -q 'NOT'"
 check assessment/frames sh -c "pvinfo '$d/assessment-paper.pv' | grep -q 'names=DIN_KB_Fmax_day'"
+
+# ---- measured: a MiniSEED record (the crust site's passage as a logger
+# writes it) imported beside the paper soil's prediction (quick: KB_Fmax
+# 0.2200 measured, 0.2302 predicted; 4 Hz band -1.80 dB, 8 Hz -5.62 dB)
+study measured
+d=$T/measured
+check measured/picture png "$d/measured.png"
+km=$(field "$d/passage-measured.txt" '$2 == "y16:z0"' 7)
+kp=$(field "$d/passage-predicted.txt" '$2 == "y16:z0"' 7)
+check measured/kbfmax-measured between "$km" 0.20 0.24
+check measured/measured-over-predicted between "$(calc 'a / b' a="$km" b="$kp")" 0.93 0.98
+check measured/difference-4Hz between "$(field "$d/difference.txt" '$1 == 4' 4)" -2.5 -1.2
+check measured/difference-8Hz between "$(field "$d/difference.txt" '$1 == 8' 4)" -7 -4.5
+check measured/imported-from-mseed sh -c "pvinfo '$d/measured.pv' | grep -q 'record.format=mseed STEIM 2'"
+check measured/report-both-rows sh -c "grep -q '^#   measured  *ice3' '$d/report.txt' && grep -q '^#   predicted  *ice3' '$d/report.txt'"
 
 # ---- roughness: the ICE 3 on mezher2016 at 200 km/h, two load
 # frequencies (quick: the 16 Hz band's dynamic level 97.6 dB re 1e-9 m/s at

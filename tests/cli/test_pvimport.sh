@@ -211,3 +211,14 @@ check hour-mseed-import-rss-below-24MB lt "$rss" 24576
 k1=$(awk '!/^#/ { print $7; exit }' hour.txt)
 k2=$(awk '!/^#/ { print $7; exit }' hour2.txt)
 check hour-mseed-round-trip-kbfmax near "$(calc 'a / b - 1' a="$k2" b="$k1")" 0 1e-6
+
+# docs/MEASURED.md documents every parameter of both tools as `name=`
+for t in pvimport pvexport; do
+    missing="" n=0
+    "$t" -h > help.txt || { fail "params-documented/$t" "$t -h failed"; continue; }
+    for p in $(<help.txt awk '/^parameters/ { on = 1; getline; next } on && /^  [a-z]/ { print $1 } on && /^$/ { on = 0 }'); do
+        n=$((n + 1))
+        grep -qF -- "\`$p=" "$top/docs/MEASURED.md" || missing="$missing $p"
+    done
+    [ "$n" -gt 10 ] && [ -z "$missing" ] && pass "params-documented/$t" || fail "params-documented/$t" "missing:$missing (of $n)"
+done

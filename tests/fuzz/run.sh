@@ -20,8 +20,8 @@ mkdir -p "$out/obj"
 flags="-g -O1 -std=c11 -Wall -Wextra -D_XOPEN_SOURCE=700 -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
        -fsanitize=address,undefined -fno-sanitize-recover=undefined
        $(for l in lib/*/; do printf -- '-I%s ' "${l%/}"; done)
-       $(pkg-config --cflags fftw3 lapacke openblas zlib)"
-libs="$(pkg-config --libs fftw3 lapacke openblas zlib) -lm -lpthread"
+       $(pkg-config --cflags fftw3 lapacke openblas zlib sndfile mseed)"
+libs="$(pkg-config --libs fftw3 lapacke openblas zlib sndfile mseed) -lm -lpthread"
 
 # The library once, instrumented for coverage, as an archive.
 objs=()

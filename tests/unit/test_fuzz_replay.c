@@ -17,6 +17,10 @@
 #include "../fuzz/fuzz_site.c"
 #include "../fuzz/fuzz_timetable.c"
 #include "../fuzz/fuzz_train.c"
+#include "../fuzz/fuzz_csv.c"
+#include "../fuzz/fuzz_wav.c"
+#include "../fuzz/fuzz_mseed.c"
+#include "../fuzz/fuzz_npy.c"
 #include "harness.h"
 
 #define SEED_MAX ((size_t)1 << 20)
@@ -28,6 +32,7 @@ static const struct {
     {"frame", pv_fuzz_read}, {"args", pv_fuzz_args},     {"train", pv_fuzz_train},
     {"meta", pv_fuzz_meta},  {"select", pv_fuzz_select}, {"set", pv_fuzz_set},
     {"site", pv_fuzz_site}, {"timetable", pv_fuzz_timetable}, {"roughness", pv_fuzz_roughness},
+    {"csv", pv_fuzz_rec_csv}, {"wav", pv_fuzz_rec_wav}, {"mseed", pv_fuzz_rec_mseed}, {"npy", pv_fuzz_rec_npy},
 };
 
 /* Runs every seed of one corpus directory; returns how many there were. */
