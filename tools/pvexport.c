@@ -122,7 +122,8 @@ static void select_series(const pv_history *h, const pv_args *a, selection *s)
             s->n++;
         }
     if (s->n == 0)
-        pv_tool_fail(&tool, PV_ERR_USAGE, "%s: component=%s receiver=%s select no series", h->where, cl, rl);
+        pv_tool_fail(&tool, PV_ERR_USAGE, "%s: component=%s receiver=%s select no series", h->where,
+                     cl && *cl ? cl : "(all)", rl && *rl ? rl : "(all)");
 }
 
 static int out_format(const pv_args *a, const char *path)

@@ -90,6 +90,7 @@ typedef struct {
     uint64_t index, taken;
     uint64_t clipped[2][PV_MAP_MAX]; /* in this frame and the next */
     uint64_t *total_clipped;         /* in the whole cut */
+    double *in, *out;                /* run's blocks (here, so that a failure's exit leaves them reachable) */
 } framer;
 
 static void open_record(importer *im, const pv_args *a)
@@ -231,9 +232,11 @@ static void setup_framer(framer *F, const importer *im, const pv_args *a)
     if (F->want && N > F->want)
         N = F->want;
     if (N < 2 * PV_CONV_LAG)
-        pv_tool_fail(&tool, PV_ERR_USAGE, "frame=%g s holds %llu samples at %.9g Hz: %d at least", frame,
-                     (unsigned long long)N, rate, 2 * PV_CONV_LAG);
-    if (N > ((uint64_t)1 << 31) / im->n)
+        pv_tool_fail(&tool, PV_ERR_USAGE, "a frame of %llu samples at %.9g Hz (frame=%g s, duration=%g s, %llu samples "
+                     "after start=): %d at least", (unsigned long long)N, rate, frame, pv_get_double(a, "duration"),
+                     (unsigned long long)(total ? total - F->skip : 0), 2 * PV_CONV_LAG);
+    /* a header's sample count is a claim: a frame is allocated for at most 2^27 values (1 GiB) */
+    if (N > ((uint64_t)1 << 27) / im->n)
         pv_tool_fail(&tool, PV_ERR_USAGE, "a frame of %llu samples x %zu channels: too large, give a shorter frame=",
                      (unsigned long long)N, im->n);
     F->N = (size_t)N;
@@ -383,8 +386,8 @@ static void run(importer *im, framer *F, pv_writer *wr, const pv_args *a)
 {
     size_t nch = im->rec->nch, n = im->n;
     size_t block = F->whole || F->N - PV_CONV_LAG > BLOCK ? BLOCK : F->N - PV_CONV_LAG;
-    double *in = pv_tool_alloc(&tool, block * nch, sizeof *in);
-    double *out = pv_tool_alloc(&tool, (block + PV_CONV_LAG) * n, sizeof *out);
+    double *in = F->in = pv_tool_alloc(&tool, block * nch, sizeof *in);
+    double *out = F->out = pv_tool_alloc(&tool, (block + PV_CONV_LAG) * n, sizeof *out);
     uint64_t raw = 0, k = 0;
     pv_err err = {0};
     int done = 0;
@@ -417,6 +420,7 @@ static void run(importer *im, framer *F, pv_writer *wr, const pv_args *a)
                 (double)F->taken / im->rec->rate);
     free(in);
     free(out);
+    F->in = F->out = NULL;
 }
 
 /* The record's clipped samples, once, on stderr. */

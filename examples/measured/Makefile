@@ -11,6 +11,7 @@
 #   make               full resolution into out/ (about 40 s on two cores)
 #   make QUICK=1       low resolution into out-quick/ (about 5 s)
 #   make MEASURED=site.mseed CHANNEL=HHZ GAIN=1.2e9   a record of your own
+#   make fta           the FTA-style calibration (8 pvkernel runs; QUICK=1: about 25 s)
 HERE := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
 include $(HERE)/../common.mk
 TOL ?= 1e-2
@@ -91,3 +92,47 @@ $(OUT)/measured.png: $(OUT)/difference.txt $(OUT)/kbf-measured.txt $(OUT)/kbf-pr
 	gnuplot -e "out='$@.tmp'; dir='$(OUT)'; title='$(if $(Q),QUICK=1: low resolution,tol=$(TOL))'; \
 	    rec='$(notdir $(MEASURED))'" $(HERE)/measured.gp
 	mv $@.tmp $@
+
+# make fta: the FTA's hybrid method as a calibration (not in `all`: 8
+# pvkernel runs, a few minutes): the model's line transfer mobility TM_line
+# of the bands 4-8 Hz at 16 m at both sites (a harmonic unit load at the
+# band's centre moving at 0.1 m/s, as examples/assessment's fta), the
+# measured passage's force density L_F = L_v - TM_line(existing site), and
+# the new line's prediction from it, L_F + TM_line(new site), beside the
+# model's direct prediction (docs/MEASURED.md, "Calibration")
+.PHONY: fta
+FTA_BANDS := 6 7 8 9
+TM_TRACK := $(call pick,400,200)
+TM_RES := $(call pick,modes=8 accuracy=2,modes=4 accuracy=1)
+
+# the transfer per unit load of band M at SOIL: $(OUT)/tm-SOIL-M.pv
+$(OUT)/tm-%.pv:
+	@mkdir -p $(@D)
+	soil=$*; soil=$${soil%-*}; m=$*; m=$${m##*-}; \
+	f=$$(awk -v m=$$m 'BEGIN { printf "%.10g", 10 ^ (m / 10) }'); \
+	nq=$$(awk -v f=$$f -v L=$(TM_TRACK) 'BEGIN { n = 6 * f * L / 50; p = 64; while (p < n) p *= 2; print p }'); \
+	$(BIN)/pvkernel soil=$$soil speed=0.1 f0=$$f window=$$(( $(TM_TRACK) * 10 )) nq=$$nq $(TM_RES) y=16 \
+	    hydraulic=permeable threads=$(THREADS) | $(BIN)/pvcouple embankment=paper-stiff | \
+	    $(BIN)/pvload train=single force=1 | $(BIN)/pvifft components=vz kind=transfer > $@.tmp
+	mv $@.tmp $@
+
+# TM_line in dB re 1 (uin/s)/(lb/in^0.5) = 9.100e-10 (m/s)/(N/m^0.5), per band
+$(OUT)/tm-%.txt: $(foreach m,$(FTA_BANDS),$(OUT)/tm-%-$(m).pv)
+	for m in $(FTA_BANDS); do \
+	    $(BIN)/pvdump select=quantity:line,component:vz,receiver:y16:z0 $(OUT)/tm-$*-$$m.pv | \
+	    awk -v m=$$m '!/^#/ && NF { y = $$NF } END { ref = 2.54e-8 / (4.4482216152605 / sqrt(0.0254)); \
+	        printf "%.4g %.2f\n", 10 ^ (m / 10), 20 * log(y / ref) / log(10) }'; \
+	done > $@.tmp
+	mv $@.tmp $@
+
+$(OUT)/fta.txt: $(OUT)/tm-$(EXISTING_SOIL).txt $(OUT)/tm-$(PREDICTED_SOIL).txt $(OUT)/difference.txt
+	{ echo "# FTA-style calibration at 16 m: L_F = L_v,measured - TM_line($(EXISTING_SOIL)); new line: L_F + TM_line($(PREDICTED_SOIL))"; \
+	  echo "# f[Hz] TM_existing TM_new Lv_measured L_F Lv_new_from_L_F Lv_new_model from_L_F-model[dB]"; \
+	  awk 'FILENAME == ARGV[1] { te[$$1 + 0] = $$2; next } FILENAME == ARGV[2] { tn[$$1 + 0] = $$2; next } \
+	      !/^#/ { f = $$1 + 0; for (k in te) if (k / f > 0.97 && k / f < 1.03) { lf = $$2 - te[k]; \
+	          printf "%s %.2f %.2f %.2f %.2f %.2f %.2f %+.2f\n", $$1, te[k], tn[k], $$2, lf, lf + tn[k], $$3, lf + tn[k] - $$3 } }' \
+	      $(OUT)/tm-$(EXISTING_SOIL).txt $(OUT)/tm-$(PREDICTED_SOIL).txt $(OUT)/difference.txt; } > $@.tmp
+	mv $@.tmp $@
+
+fta: $(OUT)/fta.txt
+	@grep "^#" $< | sed 's/^/  /'; grep -v "^#" $< | column -t | sed 's/^/  /'

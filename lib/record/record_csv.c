@@ -126,8 +126,8 @@ static int header_field(pv_record *r, csv_state *s, char *f, size_t c, pv_err *e
     if (!*f || strlen(f) >= PV_REC_NAME_MAX || strlen(unit) >= sizeof r->unit[0])
         return pv_fail(err, PV_ERR_FORMAT, "%s:%lu: column %zu has an empty or too long name or unit", r->path,
                        s->lineno, c + 1);
-    snprintf(r->name[c], PV_REC_NAME_MAX, "%s", f);
-    snprintf(r->unit[c], sizeof r->unit[0], "%s", unit);
+    memcpy(r->name[c], f, strlen(f) + 1); /* both fit: checked above */
+    memcpy(r->unit[c], unit, strlen(unit) + 1);
     return 0;
 }
 

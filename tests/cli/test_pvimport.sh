@@ -191,23 +191,31 @@ refuse export-beyond-int32 2 'beyond the int32 full scale' pvexport out=x.mseed 
 check export-leaves-no-mseed test ! -e x.mseed
 refuse flac-is-integer 2 'FLAC holds pcm16 or pcm24' pvexport out=x.flac encoding=float32 steim2.pv
 
-# ---- a 1-hour record at 1 kHz in bounded memory (peak RSS, not time)
+# ---- a 1-hour record at 1 kHz in bounded memory (peak RSS, not time). The
+# bounds hold for the release build; under ASan the shadow memory and the
+# quarantine of freed blocks (256 MB) grow the RSS with every frame freed,
+# so the sanitizer run checks the same pipeline without them.
 sox -D -n -r 1000 -b 24 -e signed-integer hour.wav synth 3600 sine 20 vol 0.5 2>/dev/null
+# rss_below NAME KB: the last /usr/bin/time -v run's peak RSS below KB kB
+rss_below() {
+    local rss
+    rss=$(awk -F': ' '/Maximum resident/ { print $2 }' time.txt)
+    case ${PV_BIN:-} in
+    *asan*) check "$1-runs-under-asan" isnum "$rss" ;;
+    *) check "$1-rss-below-$(($2 / 1024))MB" lt "$rss" "$2" ;;
+    esac
+}
 /usr/bin/time -v pvimport map=1:vz@y16:z0 unit=mm/s scale=4 hour.wav > hour.pv 2> time.txt
-rss=$(awk -F': ' '/Maximum resident/ { print $2 }' time.txt)
 frames=$(pvinfo hour.pv | awk '/frames?, / { print $2 }' | tail -1)
 check hour-imports-in-60-frames test "$frames" = 60
-check hour-import-rss-below-24MB lt "$rss" 24576
+rss_below hour-import 24576
 /usr/bin/time -v pvstat measure=passage format=text hour.pv > hour.txt 2> time.txt
-rss=$(awk -F': ' '/Maximum resident/ { print $2 }' time.txt)
-check hour-measure-rss-below-48MB lt "$rss" 49152
+rss_below hour-measure 49152
 check hour-measured-per-frame test "$(grep -ac '^vz ' hour.txt)" = 60
 /usr/bin/time -v pvexport out=hour.mseed encoding=steim2 gain=1e9 hour.pv 2> time.txt
-rss=$(awk -F': ' '/Maximum resident/ { print $2 }' time.txt)
-check hour-export-rss-below-24MB lt "$rss" 24576
+rss_below hour-export 24576
 /usr/bin/time -v pvimport map=FHZ:vz@y16:z0 gain=1e9 hour.mseed 2> time.txt | pvstat measure=passage format=text > hour2.txt
-rss=$(awk -F': ' '/Maximum resident/ { print $2 }' time.txt)
-check hour-mseed-import-rss-below-24MB lt "$rss" 24576
+rss_below hour-mseed-import 24576
 k1=$(awk '!/^#/ { print $7; exit }' hour.txt)
 k2=$(awk '!/^#/ { print $7; exit }' hour2.txt)
 check hour-mseed-round-trip-kbfmax near "$(calc 'a / b - 1' a="$k2" b="$k1")" 0 1e-6
