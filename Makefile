@@ -10,11 +10,11 @@ BASHCOMPDIR ?= $(PREFIX)/share/bash-completion/completions
 VARIANT ?= rel
 B       := build/$(VARIANT)
 
-PKGS := fftw3 lapacke openblas zlib
+PKGS := fftw3 lapacke openblas zlib sndfile mseed
 PKG_MISSING := $(shell for p in $(PKGS); do pkg-config --exists $$p 2>/dev/null || echo $$p; done)
 ifneq ($(strip $(PKG_MISSING)),)
 ifeq ($(filter clean,$(MAKECMDGOALS)),)
-$(error missing build dependencies: $(PKG_MISSING). On Debian: apt-get install pkg-config libfftw3-dev liblapacke-dev libopenblas-dev zlib1g-dev)
+$(error missing build dependencies: $(PKG_MISSING). On Debian: apt-get install pkg-config libfftw3-dev liblapacke-dev libopenblas-dev zlib1g-dev libsndfile1-dev libmseed-dev)
 endif
 endif
 
@@ -27,7 +27,7 @@ CFLAGS   ?= $(OPT) -g
 # The library's layers, lowest first (docs/ARCHITECTURE.md): each folder of
 # lib/ is one archive, and a folder includes only from the layers that
 # tests/layers.sh allows it (make check fails on a wrong-way include).
-LAYERS      := base frames ground track load measure signal building chain cli study
+LAYERS      := base frames record ground track load measure signal building chain cli study
 PV_CPPFLAGS := -D_XOPEN_SOURCE=700 $(LAYERS:%=-Ilib/%) $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PV_CFLAGS   := -std=c11 -Wall -Wextra
 # Libraries by need: only the tools that do linear algebra link OpenBLAS and
@@ -35,9 +35,12 @@ PV_CFLAGS   := -std=c11 -Wall -Wextra
 LIBS_BASE   := $(shell pkg-config --libs zlib 2>/dev/null) -lm -lpthread
 LIBS_FFT    := $(shell pkg-config --libs fftw3 2>/dev/null)
 LIBS_LA     := $(shell pkg-config --libs lapacke openblas 2>/dev/null)
+LIBS_REC    := $(shell pkg-config --libs sndfile mseed 2>/dev/null)
 LA_TOOLS    := pvkernel pvcouple pvdisp pvbuild
 FFT_TOOLS   := pvifft pvstat pvassess pvrlevels pvrsample pvbuild
-PV_LDLIBS   := $(LIBS_LA) $(LIBS_FFT) $(LIBS_BASE)
+# measured records: only the tools that read or write WAV/FLAC and MiniSEED link libsndfile and libmseed
+REC_TOOLS   := pvimport pvexport
+PV_LDLIBS   := $(LIBS_LA) $(LIBS_FFT) $(LIBS_REC) $(LIBS_BASE)
 SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 PV_VARIANT_CFLAGS :=
 PV_VARIANT_LDFLAGS :=
@@ -83,7 +86,7 @@ BASHCOMP  := $(TOOLS:$(B)/bin/%=$(B)/share/bash-completion/completions/%)
 VERSION_H := $(B)/pv_version.h
 VERSION_OBJ := $(patsubst %.c,$(B)/%.o,$(shell grep -l PV_VERSION /dev/null $(LIB_SRC) $(TOOL_SRC) $(TEST_SRC) $(BENCH_SRC) 2>/dev/null))
 
-.PHONY: all tools man uninstall tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness building uncertainty examples examples-quick fuzz install clean version FORCE
+.PHONY: all tools man uninstall tests check check-sanitize bench demo paper leaky mixed layered ledsgard assess roughness building uncertainty measured examples examples-quick fuzz install clean version FORCE
 .DELETE_ON_ERROR:
 
 # bin/ holds copies of the release tools; install -C -m 755 copies only what
@@ -132,7 +135,7 @@ $(foreach l,$(LAYERS),$(eval $(call layer_archive,$(l))))
 $(TOOLS): $(B)/bin/%: $(B)/tools/%.o $(LIBPV)
 	@mkdir -p $(dir $@)
 	$(CC) $(PV_VARIANT_LDFLAGS) $(LDFLAGS) $^ $(if $(filter $*,$(LA_TOOLS)),$(LIBS_LA)) \
-	    $(if $(filter $*,$(FFT_TOOLS)),$(LIBS_FFT)) $(LIBS_BASE) $(LDLIBS) -o $@
+	    $(if $(filter $*,$(FFT_TOOLS)),$(LIBS_FFT)) $(if $(filter $*,$(REC_TOOLS)),$(LIBS_REC)) $(LIBS_BASE) $(LDLIBS) -o $@
 
 $(MAN1): $(B)/share/man/man1/%.1: $(B)/bin/%
 	@mkdir -p $(dir $@)
@@ -201,6 +204,10 @@ uncertainty: all
 # ground vibration from rail roughness (examples/roughness; SITES=, SPEEDS=)
 roughness: all
 	@$(MAKE) --no-print-directory -C examples/roughness
+
+# a measured record beside a prediction (examples/measured; MEASURED= a record of your own)
+measured: all
+	@$(MAKE) --no-print-directory -C examples/measured
 
 # the worked studies of examples/ (examples/README.md), each into its out/ (QUICK=1: out-quick/)
 examples examples-quick: all

@@ -97,8 +97,8 @@ typedef struct {
     char **names;
     double *y, *z;
     char hyd[64];
-    pv_meta site;      /* the first passage's case: the site every history must share */
-    char first[300];   /* its name in messages */
+    pv_meta site;      /* the first predicted passage's case: the site every prediction must share */
+    char first[300];   /* its name in messages; empty until a prediction is read */
     const char *timetable; /* the timetable's path, for messages */
 } layout;
 
@@ -117,7 +117,7 @@ static size_t pick_case(const pv_history *h, const char *hyd)
 }
 
 /* The first row fixes the receivers (receiver= or those in the ground, z >= 0:
- * not the rail or the embankment's top), the case and the site. */
+ * not the rail or the embankment's top) and the case it is assessed in. */
 static void first_layout(const pv_history *h, const char *recv, size_t k, layout *L)
 {
     L->names = pv_tool_alloc(&tool, h->nr, sizeof *L->names);
@@ -136,6 +136,13 @@ static void first_layout(const pv_history *h, const char *recv, size_t k, layout
         pv_tool_fail(&tool, PV_ERR_USAGE, "%s has no receiver in the ground (z >= 0): name some with receiver=",
                      h->where);
     snprintf(L->hyd, sizeof L->hyd, "%s", h->ca.ax[3].labels[k]);
+}
+
+/* The first predicted row fixes the site and the hydraulic case (a measured
+ * passage, read before it, stands in for whichever case it names). */
+static void first_site(const pv_history *h, size_t k, layout *L)
+{
+    snprintf(L->hyd, sizeof L->hyd, "%s", h->ca.ax[3].labels[k]);
     if (pv_meta_copy_case(&L->site, &h->f.meta, NULL, 0))
         pv_tool_fail(&tool, PV_ERR_RUNTIME, "out of memory");
     snprintf(L->first, sizeof L->first, "%s", h->where);
@@ -146,9 +153,8 @@ static void first_layout(const pv_history *h, const char *recv, size_t k, layout
 static const char *const passage_differ[] = {"load.", "train.", "harmonic.", "ifft.", "rough.", PV_KEY_Q_HALF,
                                              PV_KEY_HYDRAULIC, PV_KEY_RECEIVERS_Y, PV_KEY_RECEIVERS_Z, NULL};
 
-/* A later row: the first row's case, site and receivers (checked before
- * anything is allocated: a refusal leaves nothing behind). */
-static void check_layout(const pv_history *h, size_t k, const layout *L)
+/* A later predicted row: the first prediction's case and site. */
+static void check_site(const pv_history *h, size_t k, const layout *L)
 {
     pv_err err = {0};
     if (strcmp(h->ca.ax[3].labels[k], L->hyd))
@@ -156,6 +162,12 @@ static void check_layout(const pv_history *h, size_t k, const layout *L)
                      "hydraulic=)", h->where, h->ca.ax[3].labels[k], L->hyd);
     if (pv_case_check(&L->site, L->first, &h->f.meta, h->where, passage_differ, &err))
         pv_tool_die(&tool, &err);
+}
+
+/* A later row: the first row's receivers (checked before anything is
+ * allocated: a refusal leaves nothing behind). */
+static void check_layout(const pv_history *h, const layout *L)
+{
     for (size_t i = 0; i < L->nr; i++) {
         int r = pv_axis_find_label(&h->ca.ax[2], L->names[i]);
         if (r < 0)
@@ -242,15 +254,24 @@ static void read_row(const pv_timetable *t, size_t i, const char *comp, const ch
     pv_tool_read_one_frame(&tool, row->history, h.where, &h.f);
     if (pv_history_load(&h, tool.name, &err))
         pv_tool_die(&tool, &err);
+    /* a measured passage (pvimport's frame: record.file, one hydraulic entry)
+     * carries no model case, train or speed: it stands in for a prediction in
+     * whichever case the predictions are assessed (docs/MEASURED.md), and its
+     * labels are the timetable's word */
+    int measured = pv_meta_get(&h.f.meta, "record.file") && h.nh == 1;
     char line[200];
     snprintf(line, sizeof line, "%s, passage %s", L->timetable, row->name);
-    if (pv_case_check_labels(&h.f.meta, row->history, line, row->train, row->speed, &err))
+    if (!measured && pv_case_check_labels(&h.f.meta, row->history, line, row->train, row->speed, &err))
         pv_tool_die(&tool, &err);
-    size_t k = pick_case(&h, hyd);
+    size_t k = measured ? 0 : pick_case(&h, hyd);
     if (!L->names)
         first_layout(&h, recv, k, L);
     else
-        check_layout(&h, k, L);
+        check_layout(&h, L);
+    if (!measured && !L->first[0])
+        first_site(&h, k, L);
+    else if (!measured)
+        check_site(&h, k, L);
     size_t ci[PV_CHAIN_MAX_COMPONENTS], nci = pick_velocities(&h, comp, ci);
     *m = pv_tool_alloc(&tool, L->nr, sizeof **m);
     measure_row(&h, ci, nci, k, gain, L, *m);

@@ -19,6 +19,10 @@
 #include "../fuzz/fuzz_study.c"
 #include "../fuzz/fuzz_timetable.c"
 #include "../fuzz/fuzz_train.c"
+#include "../fuzz/fuzz_csv.c"
+#include "../fuzz/fuzz_wav.c"
+#include "../fuzz/fuzz_mseed.c"
+#include "../fuzz/fuzz_npy.c"
 #include "harness.h"
 
 #define SEED_MAX ((size_t)1 << 20)
@@ -32,6 +36,7 @@ static const struct {
     {"site", pv_fuzz_site}, {"timetable", pv_fuzz_timetable}, {"roughness", pv_fuzz_roughness},
     {"building", pv_fuzz_building},
     {"study", pv_fuzz_study},
+    {"csv", pv_fuzz_rec_csv}, {"wav", pv_fuzz_rec_wav}, {"mseed", pv_fuzz_rec_mseed}, {"npy", pv_fuzz_rec_npy},
 };
 
 /* Runs every seed of one corpus directory; returns how many there were. */
