@@ -181,4 +181,4 @@ expect sweep-one-site-ok 0
 check sweep-two-rows test "$(grep -vc '^#' "$T/out")" = 2
 refuse sweep-other-soil 2 "s150soil.pv frame 0: not the case of s100.pv frame 0: soil." pvstat measure=sweep s100.pv s150soil.pv
 refuse sweep-other-train 2 "not the case of s100.pv frame 0: train.name=thalys" pvstat measure=sweep s100.pv s150train.pv
-refuse sweep-receiver-moved 2 "s150y.pv frame 0: receiver" pvstat measure=sweep s100.pv s150y.pv
+refuse sweep-other-receiver 3 "s150y.pv frame 0: receiver" pvstat measure=sweep s100.pv s150y.pv
