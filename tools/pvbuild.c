@@ -66,7 +66,7 @@ static const pv_tool tool = {
         "and the storeys' attenuation. model=empirical: each receiver's history times the\n"
         "building file's band factors (one-third octaves 4-315 Hz, ideal bands).\n"
         "Output: history frames as pvifft's, for pvstat and pvassess.",
-    .example = "pvkernel receivers=16,20,24 ... | pvcouple | pvload | pvifft components=vz | "
+    .example = "pvkernel speed=100km/h y=16 | pvcouple | pvload train=ice3 | pvifft components=vz | "
                "pvbuild width=8 length=12 mass=4e5 at=floor f0=18 | pvstat measure=kbf",
     .params = params,
     .nparams = sizeof params / sizeof params[0],

@@ -46,7 +46,7 @@ static const pv_tool tool = {
         "integer encoding's range are an error, never clipped. Consecutive frames (each\n"
         "starting where the last ended) join; others are refused.",
     .example = "pvimport map=1:vz@y16:z0 rec.wav | pvexport out=rec.mseed encoding=steim2 gain=1e9\n"
-               "    pvexport out=passage.wav encoding=pcm24 unit=mm/s scale=10 history.pv",
+               "    pvexport out=passage.wav encoding=pcm24 unit=mm/s scale=10 passage.pv",
     .params = params,
     .nparams = sizeof params / sizeof params[0],
     .max_files = 1,

@@ -56,7 +56,7 @@ static const pv_tool tool = {
         "changes and channels that do not start together are errors; clipped samples are\n"
         "reported. Each frame carries record.* keys: the file, format, channels, start\n"
         "time (UTC), rate, conversion and clipped counts.",
-    .example = "pvimport map=HHZ:vz@y16:z0 unit=m/s gain=1.2e9 site.mseed | pvstat measure=passage format=text\n"
+    .example = "pvimport map=FHZ:vz@y16:z0 unit=m/s gain=1.2e9 site.mseed | pvstat measure=passage format=text\n"
                "    pvimport map=1:az@y8:z0 unit=g scale=2 highpass=1Hz passage.wav > passage.pv",
     .params = params,
     .nparams = sizeof params / sizeof params[0],

@@ -53,7 +53,7 @@ static const pv_tool tool = {
         "1-80 Hz (dOmega_j: the grid's trapezoid weights). Level: L = 10 lg(E / T / (1e-9\n"
         "m/s)^2), T = tpass (default the train's length / V). static= adds the quasi-\n"
         "static history's band levels over the same T and the total.",
-    .example = "pvrlevels roughness=fra6+iso3095 static=history.pv dyn_*.pv > levels.txt",
+    .example = "pvrlevels roughness=fra6+iso3095 static=hice.pv dyn_*.pv > levels.txt",
     .params = params,
     .nparams = sizeof params / sizeof params[0],
     .max_files = 4096,

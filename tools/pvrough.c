@@ -52,7 +52,7 @@ static const pv_tool tool = {
         "hydraulic case. Writes the forces (N per m of roughness, exp(-i Omega t)) as a\n"
         "stat frame: axes quantity (F_re, F_im, F_abs), axle, hydraulic; pvload forces=\n"
         "loads the track with them. Sign convention and the wheel model: docs/ROUGHNESS.md.",
-    .example = "pvkernel speed=100km/h f0=20 | pvcouple > c20.pv; pvrough train=ice3 c20.pv > f20.pv\n"
+    .example = "pvkernel speed=100km/h f0=20 window=15 | pvcouple > c20.pv; pvrough train=ice3 c20.pv > f20.pv\n"
                "    pvload train=ice3 forces=f20.pv c20.pv | pvifft kind=spectrum > s20.pv",
     .params = params,
     .nparams = sizeof params / sizeof params[0],

@@ -128,7 +128,7 @@ check complete-option [ "$(answers k.txt "pvkernel --ma")" = --man ]
 check complete-bool [ "$(answers k.txt "pvkernel raw=" | tr '\n' ' ')" = "n y " ]
 check complete-input-file [ "$(answers i.txt "pvinfo gr")" = ground.pv ]
 check complete-joined-part [ "$(answers r.txt "pvrlevels roughness=fra6+cn" | tr '\n' ' ')" = "fra6+cnossos-e fra6+cnossos-m " ]
-lib_names() { "$bin/$1" "$2=nonesuch" 2>&1 >/dev/null | sed -n 's/.*(\([^()]*\)).*/\1/p' | tr '|' '\n' | sort; }
+lib_names() { "$bin/$1" "$2=nonesuch" $(case $1 in pvrlevels | pvrsample) echo x.pv y.pv ;; esac) 2>&1 >/dev/null | sed -n 's/.*(\([^()]*\)).*/\1/p' | tr '|' '\n' | sort; }
 comp_names() { (cd files && echo "$1 $2=" | completions "$share/bash-completion/completions/$1") |
                    awk 'NR > 1' | grep -vxF -e my.site -e ground.pv -e dir | sort; }
 for tp in pvload:train pvrlevels:roughness pvrsample:roughness pvrough:train; do
@@ -155,20 +155,27 @@ has z.txt soil=paper-lowperm && has z.txt speed= && ! grep -q "not found\|unreco
 pvkernel() { command pvkernel "$@" nq=64 modes=4 accuracy=1 y=8 hydraulic=permeable threads=1; }
 export -f pvkernel
 mkdir fixture && cd fixture
-pvkernel speed=100km/h symmetry=none | pvcouple > static.pv
-pvkernel speed=100km/h f0=20 | pvcouple > f20.pv
+pvkernel speed=100km/h symmetry=none window=14.4 | pvcouple > static.pv
+pvkernel speed=100km/h f0=20 window=14.4 | pvcouple > f20.pv
 pvload train=paper5 static.pv > loaded.pv
 pvifft components=vx,vz,pf warn=n < loaded.pv > history.pv
 pvload train=ice3 static.pv | pvifft components=vx,vz,pf warn=n > hice.pv
 printf 'passage train=paper5 speed=100km/h day=40 night=4 history=history.pv\npassage train=ice3 speed=100km/h day=20 night=2 history=hice.pv\n' > line.tt
 pvgen n1=4 nframes=2 > a.pv && pvgen n1=4 nframes=2 > b.pv
+awk 'BEGIN { print "t,vz"; for (i = 0; i < 4000; i++) printf "%.3f,%.6g\n", i / 1000, 1e-3 * sin(16 * 3.14159265 * i / 1000) }' > rec.csv
+pvimport map=vz:vz@y8:z0 rec.csv > rec.pv # a record at 1 kHz: MiniSEED band F, a sound file's whole rate
+pvexport out=site.mseed gain=1.2e9 rec.pv && pvexport out=rec.wav rec.pv && pvexport out=passage.wav rec.pv && cp rec.pv passage.pv
+printf '%s\n' 'axis speed = 60,80km/h' \
+    'run pvkernel speed=${speed} nq=64 modes=4 accuracy=1 y=8 hydraulic=permeable threads=1 > g.pv' \
+    'run pvcouple g.pv | pvload train=paper5 | pvifft components=uz warn=n > h.pv' \
+    "result uz = pvstat measure=peak component=uz format=text h.pv | awk '\$1 == \"uz\" { print \$7; exit }'" > sweep.study
 for v in 60 80; do pvkernel speed=${v}km/h | pvcouple | pvload train=paper5 | pvifft components=vz warn=n > run_$v.pv; done
 for f in 12 16; do
-    pvkernel speed=100km/h f0=$f | pvcouple > c$f.pv && pvrough train=ice3 c$f.pv > F$f.pv &&
+    pvkernel speed=100km/h f0=$f window=14.4 | pvcouple > c$f.pv && pvrough train=ice3 c$f.pv > F$f.pv &&
         pvload train=ice3 forces=F$f.pv c$f.pv > dyn_$f.pv && cp dyn_$f.pv rl_$f.pv
 done
 cd "$T"
-ls fixture/rl_16.pv fixture/run_80.pv fixture/line.tt >/dev/null 2>&1 && pass examples/fixture || fail examples/fixture "the inputs were not all made"
+ls fixture/rl_16.pv fixture/run_80.pv fixture/line.tt fixture/site.mseed fixture/rec.wav fixture/passage.wav fixture/sweep.study >/dev/null 2>&1 && pass examples/fixture || fail examples/fixture "the inputs were not all made"
 # the example lines of a page, as typed (roff's escapes undone)
 page_examples() {
     awk '/^\.SH / { on = ($0 == ".SH EXAMPLES"); next } on && !/^\./' "$1" |

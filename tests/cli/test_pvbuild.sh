@@ -98,7 +98,7 @@ check output-receiver sh -c "pvinfo fl.pv | grep -q 'receiver   n=1      names=y
 check output-meta sh -c "pvinfo fl.pv | grep -q 'building.grade=S' && pvinfo fl.pv | grep -q 'building.at=floor 0'"
 
 # pvassess takes the floor's histories like any other
-printf 'passage train=paper5 speed=100km/h day=40 night=4 history=%s\n' fl.pv > t.tt
+printf 'passage train=single speed=100km/h day=40 night=4 history=%s\n' fl.pv > t.tt
 run pvassess timetable=t.tt
 expect pvassess-reads-floor 0
 check pvassess-floor-column has "$T/out" "y16:z0"
