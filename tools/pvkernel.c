@@ -22,6 +22,8 @@ static const pv_param params[] = {
     {"soil", PV_P_FILE, "paper", PV_U_NONE, 1, 0, PV_SOIL_PRESETS "|" PV_SITE_PRESETS,
      "soil preset, layered site preset (from site-paper on) or site file (docs/SITES.md)"},
     {"mu", PV_P_DOUBLE, "", PV_U_STRESS, PV_SOIL_MU_MIN, PV_SOIL_MU_MAX, NULL, "shear modulus of the skeleton (preset)"},
+    {"E", PV_P_DOUBLE, "", PV_U_STRESS, PV_SOIL_E_MIN, PV_SOIL_E_MAX, NULL,
+     "Young's modulus of the skeleton, with nu= (mu = E / (2 (1 + nu)); not with mu=)"},
     {"nu", PV_P_DOUBLE, "", PV_U_NONE, PV_SOIL_NU_MIN, PV_SOIL_NU_MAX, NULL, "drained Poisson's ratio (preset)"},
     {"rho", PV_P_DOUBLE, "", PV_U_DENSITY, PV_SOIL_RHO_MIN, PV_SOIL_RHO_MAX, NULL, "soil density, read as rho_reading says (preset)"},
     {"rho_reading", PV_P_CHOICE, "whole", PV_U_NONE, 1, 0, "whole|grains",
@@ -252,7 +254,7 @@ static void check_address_space(int nth, size_t lenC, size_t lenR)
                      need / 1048576.0, (double)rl.rlim_cur / 1048576.0);
 }
 
-static const char *const soil_keys[] = {"elastic", "mu", "nu", "rho", "rho_f", "rho_reading", "m1",
+static const char *const soil_keys[] = {"elastic", "mu", "E", "nu", "rho", "rho_f", "rho_reading", "m1",
                                         "alpha", "biotM", "b", "delta"};
 
 /* soil= names a layered site (a site preset or a file): its top layer is
@@ -283,6 +285,15 @@ static int soil_from_args(const pv_args *a, pv_soil *s, const char **name, pv_er
     double mu = s->mu, nu = s->lambda / (2 * (s->lambda + s->mu));
     if (pv_is_set(a, "mu")) mu = pv_get_double(a, "mu");
     if (pv_is_set(a, "nu")) nu = pv_get_double(a, "nu");
+    if (pv_is_set(a, "E")) {
+        if (pv_is_set(a, "mu")) return pv_fail(err, PV_ERR_USAGE, "E= and mu= together: give one (with nu=)");
+        mu = pv_soil_mu_of_E(pv_get_double(a, "E"), nu);
+        if (pv_soil_range_check("mu", NULL, mu, err)) {
+            char msg[sizeof err->msg];
+            snprintf(msg, sizeof msg, "%s", err->msg);
+            return pv_fail(err, PV_ERR_USAGE, "E=%s with nu=%g gives %s", pv_get_string(a, "E"), nu, msg);
+        }
+    }
     s->mu = mu;
     s->lambda = 2 * mu * nu / (1 - 2 * nu);
     if (pv_is_set(a, "rho")) s->rho = pv_get_double(a, "rho");

@@ -80,7 +80,7 @@ const char *pv_site_preset_names(void) { return PV_SITE_PRESETS; }
 
 /* One key=value of a medium; the keys and units of pvkernel's own. */
 static int set_key(pv_soil *m, double *thick, int is_layer, const char *key, const char *val, double *nu,
-                   pv_err *err)
+                   double *E, pv_err *err)
 {
     static const struct {
         const char *key;
@@ -88,7 +88,7 @@ static int set_key(pv_soil *m, double *thick, int is_layer, const char *key, con
     } keys[] = {{"thickness", PV_U_LENGTH}, {"mu", PV_U_STRESS},       {"nu", PV_U_NONE},
                 {"rho", PV_U_DENSITY},      {"rho_f", PV_U_DENSITY},   {"m1", PV_U_DENSITY},
                 {"alpha", PV_U_NONE},       {"biotM", PV_U_STRESS},    {"b", PV_U_VISCOUS},
-                {"delta", PV_U_NONE}};
+                {"delta", PV_U_NONE},       {"E", PV_U_STRESS}};
     if (strcmp(key, "soil") == 0) {
         pv_soil p;
         if (pv_soil_preset(val, &p))
@@ -123,11 +123,12 @@ static int set_key(pv_soil *m, double *thick, int is_layer, const char *key, con
         case 6: m->alpha = v; break;
         case 7: m->M = v; break;
         case 8: m->b = v; break;
-        default: m->delta = v; break;
+        case 9: m->delta = v; break;
+        default: *E = v; break;
         }
         return 0;
     }
-    return pv_fail(err, PV_ERR_USAGE, "unknown key '%s' (thickness, soil, mu, nu, rho, rho_f, m1, alpha, "
+    return pv_fail(err, PV_ERR_USAGE, "unknown key '%s' (thickness, soil, mu, E, nu, rho, rho_f, m1, alpha, "
                                       "biotM, b, delta, elastic)", key);
 }
 
@@ -143,8 +144,8 @@ static int parse_line(char *line, pv_site *s, int *have_half, pv_err *err)
         return pv_fail(err, PV_ERR_USAGE, "more than %d layers", PV_SITE_LAYERS_MAX);
     pv_soil m;
     pv_soil_preset("paper", &m);
-    double thick = NAN, nu = m.lambda / (2 * (m.lambda + m.mu));
-    int nparams = 0;
+    double thick = NAN, nu = m.lambda / (2 * (m.lambda + m.mu)), E = NAN;
+    int nparams = 0, have_mu = 0;
     for (char *kv = strtok_r(NULL, " \t\r", &save); kv; kv = strtok_r(NULL, " \t\r", &save)) {
         char *eq = strchr(kv, '=');
         if (!eq || eq == kv) return pv_fail(err, PV_ERR_USAGE, "'%s' is not key=value", kv);
@@ -152,11 +153,21 @@ static int parse_line(char *line, pv_site *s, int *have_half, pv_err *err)
         if (strcmp(kv, "soil") == 0 && nparams)
             return pv_fail(err, PV_ERR_USAGE, "soil= comes before the keys that change its preset");
         nparams += strcmp(kv, "thickness") != 0;
-        if (set_key(&m, &thick, is_layer, kv, eq + 1, &nu, err)) return -1;
+        have_mu |= strcmp(kv, "mu") == 0;
+        if (set_key(&m, &thick, is_layer, kv, eq + 1, &nu, &E, err)) return -1;
     }
+    if (have_mu && !isnan(E)) return pv_fail(err, PV_ERR_USAGE, "E= and mu= together: give one (with nu=)");
     /* lambda from mu and nu (pvkernel's reading): nu as given or, unset, the
      * preset's, so that a new mu scales lambda with it */
     if (!(nu > -1 && nu < 0.5)) return pv_fail(err, PV_ERR_USAGE, "nu=%g must lie in (-1, 0.5)", nu);
+    if (!isnan(E)) { /* Young's modulus, after every nu of the line */
+        m.mu = pv_soil_mu_of_E(E, nu);
+        if (pv_soil_range_check("mu", NULL, m.mu, err)) {
+            char msg[sizeof err->msg];
+            snprintf(msg, sizeof msg, "%s", err->msg);
+            return pv_fail(err, PV_ERR_USAGE, "E=%g Pa with nu=%g gives %s", E, nu, msg);
+        }
+    }
     m.lambda = 2 * m.mu * nu / (1 - 2 * nu);
     if (pv_soil_check(&m, err)) return -1;
     if (is_layer) {

@@ -8,6 +8,7 @@
 
 static const pv_soil_range ranges[] = {
     {"mu", PV_U_STRESS, PV_SOIL_MU_MIN, PV_SOIL_MU_MAX, 0},
+    {"E", PV_U_STRESS, PV_SOIL_E_MIN, PV_SOIL_E_MAX, 0},
     {"nu", PV_U_NONE, PV_SOIL_NU_MIN, PV_SOIL_NU_MAX, 0},
     {"rho", PV_U_DENSITY, PV_SOIL_RHO_MIN, PV_SOIL_RHO_MAX, 0},
     {"rho_f", PV_U_DENSITY, PV_SOIL_RHO_F_MIN, PV_SOIL_RHO_F_MAX, 1},

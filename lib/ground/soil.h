@@ -30,6 +30,10 @@ typedef struct {
  * kernel's systems lose every digit: mu = 1e300 gave a NaN payload. */
 #define PV_SOIL_MU_MIN 1e-3
 #define PV_SOIL_MU_MAX 1e13
+/* Young's modulus E = 2 mu (1 + nu), the other codes' input: given with nu,
+ * mu = E / (2 (1 + nu)) is then held to mu's own range. */
+#define PV_SOIL_E_MIN 1e-3
+#define PV_SOIL_E_MAX 3e13
 #define PV_SOIL_NU_MIN -0.999
 #define PV_SOIL_NU_MAX 0.4999
 #define PV_SOIL_RHO_MIN 1e-6
@@ -48,7 +52,7 @@ typedef struct {
 #define PV_SOIL_DELTA_MAX 0.4999
 
 typedef struct {
-    const char *key; /* as pvkernel and site files spell it: mu, nu, rho, rho_f, m1, alpha, biotM, b, delta */
+    const char *key; /* as pvkernel and site files spell it: mu, E, nu, rho, rho_f, m1, alpha, biotM, b, delta */
     int unit;        /* a pv_unit */
     double min, max; /* inclusive, SI */
     int fluid;       /* 1: a saturated medium's only (ignored when elastic) */
@@ -59,6 +63,9 @@ const pv_soil_range *pv_soil_range_of(const char *key);
 /* v (SI; text: as written, or NULL) against key's range: 0, or a usage
  * error "key=text (v unit) is outside the range [min, max] unit". */
 int pv_soil_range_check(const char *key, const char *text, double v, pv_err *err);
+/* The shear modulus of Young's modulus E and Poisson's ratio nu:
+ * E / (2 (1 + nu)), exact when the quotient is representable. */
+static inline double pv_soil_mu_of_E(double E, double nu) { return E / (2.0 * (1.0 + nu)); }
 
 /* Checks ranges (the table above) and consistency; message names the parameter. */
 int pv_soil_check(const pv_soil *s, pv_err *err);

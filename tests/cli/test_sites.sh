@@ -31,6 +31,21 @@ pvkernel $small soil=crust hydraulic=permeable | pvcouple embankment=paper-stiff
 awk '$1 == "pf" && $2 == "y0:z0.5" { a = $7 } $1 == "pf" && $2 == "y0:z2.5" { b = $7 } $1 == "vz" && $2 == "y0:z0" { v = $7 }
     END { exit !(a == 0 && b > 100 && v > 0) }' crust.txt && pass crust-chain || fail crust-chain "$(cat crust.txt)"
 
+# Young's modulus: E=15MPa nu=0.25 is mu=6MPa exactly (15e6 / 2.5), so the stream is the same, bit for bit
+pvkernel $small E=15MPa nu=0.25 > byE.pv
+pvkernel $small mu=6MPa nu=0.25 > bymu.pv
+check E-is-its-mu sh -c "'$top/tests/samestream.sh' byE.pv bymu.pv > /dev/null"
+printf 'layer thickness=2 E=15MPa nu=0.25\nhalfspace nu=0.25 E=30MPa\n' > E.site # the same name: the case names it
+pvkernel $small soil=E.site > siteE.pv
+printf 'layer thickness=2 mu=6MPa nu=0.25\nhalfspace mu=12MPa nu=0.25\n' > E.site
+pvkernel $small soil=E.site > sitemu.pv
+check E-in-a-site-is-its-mu sh -c "'$top/tests/samestream.sh' siteE.pv sitemu.pv > /dev/null"
+refuse E-with-mu 2 "pvkernel: E= and mu= together" pvkernel E=15MPa mu=6MPa nq=4
+refuse E-range 2 "E=1e14" pvkernel E=1e14 nq=4
+refuse E-nu-mu-range 2 "gives mu=" pvkernel E=2e13 nu=-0.99 nq=4
+refuse E-on-a-site 2 "E= changes a homogeneous soil" pvkernel soil=crust E=15MPa nq=4
+printf 'halfspace E=15MPa mu=6MPa\n' > em.site
+refuse site-E-with-mu 2 "em.site:1: E= and mu= together" pvkernel soil=em.site nq=4
 refuse site-missing-file 2 "unknown soil preset" pvkernel soil=nosuch nq=4
 refuse site-with-soil-keys 2 "layered site" pvkernel soil=crust mu=3MPa nq=4
 refuse site-dry-top-leaky 2 "top layer is dry" pvkernel soil=crust hydraulic=leaky chi=1e-7 nq=4

@@ -78,7 +78,7 @@ static void soil_ranges(void)
         CHECK(check, ok, "r=%d: %s", r, err.msg);
     }
     /* the table's edges: in, and one step beyond out, for each key */
-    static const char *const keys[] = {"mu", "nu", "rho", "rho_f", "m1", "alpha", "biotM", "b", "delta"};
+    static const char *const keys[] = {"mu", "E", "nu", "rho", "rho_f", "m1", "alpha", "biotM", "b", "delta"};
     for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
         const pv_soil_range *r = pv_soil_range_of(keys[i]);
         pv_err err = {0};
@@ -104,6 +104,20 @@ static void soil_ranges(void)
     pv_site site;
     int rc = pv_site_parse("# x\nhalfspace rho=1e300\n", "s.site", &site, &err);
     CHECK("site/range-located", rc != 0 && strstr(err.msg, "s.site:2: rho=1e300"), "'%s'", err.msg);
+    /* E with nu is the mu it implies, in either order; E with mu is refused */
+    pv_site byE, bymu;
+    int rE = pv_site_parse("layer thickness=2 E=15MPa nu=0.25\nhalfspace nu=0.25 E=30e6\n", "e.site", &byE, &err);
+    int rmu = pv_site_parse("layer thickness=2 mu=6MPa nu=0.25\nhalfspace mu=12e6 nu=0.25\n", "m.site", &bymu, &err);
+    CHECK("site/E-is-mu", rE == 0 && rmu == 0 && byE.layer[0].mu == 6e6 && byE.half.mu == 12e6 &&
+                              byE.layer[0].lambda == bymu.layer[0].lambda && byE.half.lambda == bymu.half.lambda,
+          "%d %d mu %.17g %.17g", rE, rmu, byE.layer[0].mu, byE.half.mu);
+    rc = pv_site_parse("halfspace mu=6MPa E=15MPa\n", "em.site", &site, &err);
+    CHECK("site/E-and-mu", rc != 0 && strstr(err.msg, "em.site:1: E= and mu="), "'%s'", err.msg);
+    rc = pv_site_parse("halfspace E=1e14 nu=0.25\n", "eh.site", &site, &err);
+    CHECK("site/E-range", rc != 0 && strstr(err.msg, "eh.site:1: E=1e14"), "'%s'", err.msg);
+    /* E in range, nu near -1: the mu it implies beyond mu's range, named */
+    rc = pv_site_parse("halfspace E=2e13 nu=-0.99\n", "en.site", &site, &err);
+    CHECK("site/E-nu-mu-range", rc != 0 && strstr(err.msg, "en.site:1:") && strstr(err.msg, "mu"), "'%s'", err.msg);
 }
 
 int main(void)
