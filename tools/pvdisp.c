@@ -14,6 +14,7 @@
 #include "layered.h"
 #include "sitefile.h"
 #include "tool.h"
+#include "trackdisp.h"
 
 static const pv_param params[] = {
     {"soil", PV_P_FILE, "paper", PV_U_NONE, 1, 0, PV_SOIL_PRESETS "|" PV_SITE_PRESETS,
@@ -33,6 +34,21 @@ static const pv_param params[] = {
     {"d", PV_P_DOUBLE, "0.5", PV_U_LENGTH, 1e-3, 100, NULL, "embankment height (with embankment=)"},
     {"hydraulic", PV_P_CHOICE, "permeable", PV_U_NONE, 1, 0, "permeable|impermeable",
      "surface condition of a saturated top"},
+    {"track", PV_P_CHOICE, "none", PV_U_NONE, 1, 0, "none|" PV_TRACK_BEAMS_PRESETS,
+     "the track's own dispersion, beams on a foundation (docs/SITES.md): its first crossing with mode 1 "
+     "is the critical speed estimate beside the dip; ballasted, slab, beam: presets of the keys below"},
+    {"rail_EI", PV_P_DOUBLE, "", PV_U_NONE, 1e3, 1e12, NULL, "both rails' bending stiffness, N m^2 (preset)"},
+    {"rail_m", PV_P_DOUBLE, "", PV_U_NONE, 1, 1e6, NULL, "both rails' mass, kg/m (preset)"},
+    {"pad_k", PV_P_DOUBLE, "", PV_U_STRESS, 0, 1e13, NULL,
+     "pad stiffness per metre of track, N/m^2 (0: the rails fixed to the sleepers; preset)"},
+    {"sleeper_m", PV_P_DOUBLE, "", PV_U_NONE, 0, 1e6, NULL, "sleeper (or slab) mass per metre, kg/m (preset)"},
+    {"slab_EI", PV_P_DOUBLE, "", PV_U_NONE, 0, 1e13, NULL, "slab bending stiffness, N m^2 (0: sleepers; preset)"},
+    {"ballast_E", PV_P_DOUBLE, "", PV_U_STRESS, 1e3, 1e12, NULL, "ballast Young's modulus (preset)"},
+    {"ballast_h", PV_P_DOUBLE, "", PV_U_LENGTH, 0, 10, NULL, "ballast thickness (0: none; preset)"},
+    {"ballast_rho", PV_P_DOUBLE, "", PV_U_DENSITY, 1, 1e5, NULL, "ballast density (preset)"},
+    {"ballast_w", PV_P_DOUBLE, "", PV_U_LENGTH, 1e-3, 100, NULL, "ballast width carrying the sleepers (preset)"},
+    {"kf", PV_P_DOUBLE, "0", PV_U_STRESS, 0, 1e13, NULL,
+     "Winkler foundation under the track, N/m^2 per metre (0: none, the track's own dispersion)"},
     {"format", PV_P_CHOICE, "text", PV_U_NONE, 1, 0, "text|frame",
      "text: a gnuplot table; frame: a stat frame (frequency x quantity x mode)"},
 };
@@ -51,9 +67,13 @@ static const pv_tool tool = {
         "misses it (nan, and a warning: a branch not followed); an undamped site's modes are\n"
         "the count's roots. A saturated site's modes are its peaks from the slowest. The\n"
         "critical speed estimate is the first dip of mode 1 over the frequencies (its first\n"
-        "local minimum, Madshus & Kaynia). Text: one row per frequency, f, then c and\n"
-        "attenuation of each mode (nan where it is not found); the estimate in the header.",
-    .example = "pvdisp soil=crust fmax=40 | gnuplot -e \"plot '-' u 1:2 w l\"",
+        "local minimum, Madshus & Kaynia). With track=, the track's free-wave dispersion as\n"
+        "undamped beams (rails on pads on sleepers or a slab on a ballast column on kf) and\n"
+        "its first crossing with mode 1 over the frequencies, linear between them: the\n"
+        "crossing estimate (Mezher et al. 2016), with its frequency, beside the dip. Text: one\n"
+        "row per frequency, f, then c and attenuation of each mode (nan where it is not found),\n"
+        "then the track's c with track=; the estimates in the header.",
+    .example = "pvdisp soil=mezher2016 track=ballasted fmax=40 | gnuplot -e \"plot '-' u 1:2 w l\"",
     .params = params,
     .nparams = sizeof params / sizeof params[0],
     .max_files = 0,
@@ -133,6 +153,25 @@ static void add_embankment(const pv_args *a, pv_site *site)
     if (pv_site_check(site, &err)) pv_tool_die(&tool, &err);
 }
 
+/* track=: the preset, then each key given. 0 for none. */
+static int track_from_args(const pv_args *a, pv_track_beams *t)
+{
+    static const char *const keys[] = {"rail_EI", "rail_m", "pad_k", "sleeper_m", "slab_EI",
+                                       "ballast_E", "ballast_h", "ballast_rho", "ballast_w", "kf"};
+    if (!pv_get_choice(a, "track")) {
+        for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+            if (pv_is_set(a, keys[i])) pv_tool_fail(&tool, PV_ERR_USAGE, "%s= needs track=", keys[i]);
+        return 0;
+    }
+    pv_track_beams_preset(pv_get_string(a, "track"), t);
+    double *v[] = {&t->EI_r, &t->m_r, &t->k_pad, &t->m_s, &t->EI_s, &t->E_b, &t->h_b, &t->rho_b, &t->w_b, &t->kf};
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+        if (pv_is_set(a, keys[i]) || i == 9) *v[i] = pv_get_double(a, keys[i]);
+    pv_err err = {0};
+    if (pv_track_beams_check(t, &err)) pv_tool_die(&tool, &err);
+    return 1;
+}
+
 typedef struct {
     pv_site site, undamped; /* the site, and it without damping (the count's) */
     int countable, damped;  /* the modes are numbered by the count; some medium has delta > 0 */
@@ -146,6 +185,10 @@ typedef struct {
     size_t unfollowed;      /* (frequency, mode) pairs the count has and the scan missed */
     double first_unfollowed; /* its first frequency */
     int first_unfollowed_mode;
+    int has_track;          /* track= */
+    pv_track_beams track;
+    double *ct;             /* the track's c per frequency */
+    double fcross, ccross;  /* its first crossing with mode 1, NAN if none */
 } disp_run;
 
 static void setup(const pv_args *a, disp_run *r)
@@ -180,6 +223,8 @@ static void setup(const pv_args *a, disp_run *r)
     r->res = pv_tool_alloc(&tool, (size_t)r->nf * 2 * r->maxm, sizeof *r->res);
     r->fs = pv_tool_alloc(&tool, (size_t)r->nf, sizeof *r->fs);
     r->ms = pv_tool_alloc(&tool, (size_t)r->npeaks, sizeof *r->ms);
+    r->has_track = track_from_args(a, &r->track);
+    r->ct = pv_tool_alloc(&tool, (size_t)r->nf, sizeof *r->ct);
 }
 
 /* Mode j's peak among the scan's: the one nearest the count's root cj, if it
@@ -263,6 +308,34 @@ static const char *identification(const disp_run *r, char *buf, size_t len)
     return buf;
 }
 
+/* The track's curve and its first crossing with mode 1. */
+static void track_crossing(disp_run *r)
+{
+    r->fcross = r->ccross = NAN;
+    if (!r->has_track) return;
+    double *cg = pv_tool_alloc(&tool, (size_t)r->nf, sizeof *cg);
+    for (int i = 0; i < r->nf; i++) {
+        r->ct[i] = pv_track_phase_speed(&r->track, 2 * M_PI * r->fs[i]);
+        cg[i] = r->res[(size_t)i * 2 * r->maxm];
+    }
+    pv_track_crossing(r->fs, cg, r->ct, r->nf, &r->fcross, &r->ccross);
+    free(cg);
+}
+
+static void print_track(const pv_args *a, const disp_run *r)
+{
+    const pv_track_beams *t = &r->track;
+    printf("# track=%s: rails EI %.6g N m^2, m %.6g kg/m; pads %.6g N/m^2; sleepers/slab m %.6g kg/m, EI %.6g N m^2; "
+           "ballast E %.6g Pa, h %.6g m, rho %.6g kg/m^3, w %.6g m; kf %.6g N/m^2\n", pv_get_string(a, "track"), t->EI_r,
+           t->m_r, t->k_pad, t->m_s, t->EI_s, t->E_b, t->h_b, t->rho_b, t->w_b, t->kf);
+    if (isfinite(r->ccross))
+        printf("# critical speed estimate (track): %.6g m/s = %.6g km/h (the track's first crossing with mode 1, at "
+               "%.6g Hz)\n", r->ccross, r->ccross * 3.6, r->fcross);
+    else
+        printf("# critical speed estimate (track): the track's curve does not cross mode 1 between %g and %g Hz\n",
+               r->fmin, r->fmax);
+}
+
 static void print_text(const pv_args *a, const disp_run *r, double ccrit, double fcrit)
 {
     int emb = pv_get_choice(a, "embankment");
@@ -279,13 +352,15 @@ static void print_text(const pv_args *a, const disp_run *r, double ccrit, double
                ccrit, ccrit * 3.6, fcrit);
     else
         printf("# critical speed estimate: no mode found between %g and %g m/s\n", r->cmin, r->cmax);
+    if (r->has_track) print_track(a, r);
     printf("# f[Hz]");
     for (int m = 1; m <= r->maxm; m++) printf(" c%d[m/s] att%d[1/m]", m, m);
-    printf("\n");
+    printf(r->has_track ? " ctrack[m/s]\n" : "\n");
     for (int i = 0; i < r->nf; i++) {
         printf("%.6g", r->fs[i]);
         for (int m = 0; m < r->maxm; m++)
             printf(" %.8g %.6g", r->res[((size_t)i * 2 + 0) * r->maxm + m], r->res[((size_t)i * 2 + 1) * r->maxm + m]);
+        if (r->has_track) printf(" %.8g", r->ct[i]);
         printf("\n");
     }
 }
@@ -312,6 +387,10 @@ static void write_frame(const disp_run *r, double ccrit)
     pv_meta_set(&fr.meta, "disp.critical_speed", "%.17g", isfinite(ccrit) ? ccrit : -1.0);
     pv_meta_set(&fr.meta, "disp.modes", "%s", identification(r, idn, sizeof idn));
     pv_meta_set(&fr.meta, "disp.unfollowed", "%zu", r->unfollowed);
+    if (r->has_track) {
+        pv_meta_set(&fr.meta, "disp.track_crossing", "%.17g", isfinite(r->ccross) ? r->ccross : -1.0);
+        pv_meta_set(&fr.meta, "disp.track_crossing_f", "%.17g", isfinite(r->fcross) ? r->fcross : -1.0);
+    }
     pv_meta_set(&fr.meta, PV_META_NONFINITE, "nan: the mode was not found at that frequency");
     pv_tool_history(&tool, &fr);
     pv_writer *wr = pv_writer_new(stdout, "<stdout>", 0);
@@ -340,13 +419,14 @@ int main(int argc, char **argv)
         pv_tool_progress(&tool, 0, (size_t)i + 1, (size_t)r.nf);
     }
     double fcrit, ccrit = first_dip(&r, &fcrit);
+    track_crossing(&r);
     if (r.unfollowed)
         fprintf(stderr, "pvdisp: warning: %zu mode values not followed (first: mode %d at %.4g Hz): no compliance "
                         "peak near the count's root; they read nan\n", r.unfollowed, r.first_unfollowed_mode,
                 r.first_unfollowed);
     if (text) print_text(a, &r, ccrit, fcrit);
     else write_frame(&r, ccrit);
-    free(c); free(att); free(r.g); free(r.kk); free(r.res); free(r.fs); free(r.ms);
+    free(c); free(att); free(r.g); free(r.kk); free(r.res); free(r.fs); free(r.ms); free(r.ct);
     pv_args_free(a);
     pv_tool_finish(&tool);
 }

@@ -94,3 +94,30 @@ check frame-output sh -c 'pvdisp soil=crust nf=3 format=frame | pvinfo | grep -q
 refuse pvdisp-f-order 2 "below fmin" pvdisp fmin=10 fmax=5
 refuse pvdisp-c-order 2 "must exceed cmin" pvdisp cmin=100 cmax=50
 refuse pvdisp-unknown-soil 2 "pvdisp" pvdisp soil=nosuch
+
+# the track's dispersion (trackdisp.h) and its first crossing with mode 1: between the two rows where
+# ctrack - c1 changes sign, above the ground's dip on this normally dispersive site
+pvdisp soil=mezher2016 track=beam modes=1 fmin=2 fmax=15 nf=27 > tb.txt
+cross() { sed -n 's/^# critical speed estimate (track): \([0-9.e+-]*\) m\/s.*/\1/p' "$1"; }
+fx() { sed -n 's/^# critical speed estimate (track): .* at \([0-9.e+-]*\) Hz)$/\1/p' "$1"; }
+c=$(cross tb.txt); f=$(fx tb.txt)
+isnum "$c" "$f" && awk -v c="$c" -v f="$f" '!/^#/ && !done { d = $4 - $2
+        if (n++ && (d < 0) != (p < 0)) { lo = p2 < $2 ? p2 : $2; hi = p2 < $2 ? $2 : p2; ok = f >= pf && f <= $1 && c >= lo && c <= hi; done = 1 }
+        p = d; pf = $1; p2 = $2 } END { exit !(done && ok) }' tb.txt && pass track-crossing-between-its-rows ||
+    fail track-crossing-between-its-rows "$c m/s at $f Hz: $(grep -v '^#' tb.txt | awk '{ printf "%s:%s/%s ", $1, $2, $4 }')"
+dip=$(sed -n 's/^# critical speed estimate: \([0-9.e+-]*\) m\/s.*/\1/p' tb.txt)
+check track-header-beside-the-dip sh -c "grep -q '^# track=beam: rails EI 1.2831e+07 N m^2' tb.txt && [ -n '$dip' ]"
+# a stiffer track crosses later in speed: rails' EI halved, as preset, doubled
+c1=$(pvdisp soil=mezher2016 track=beam rail_EI=6.4155e6 modes=1 fmin=2 fmax=15 nf=27 2>/dev/null | cross /dev/stdin)
+c4=$(pvdisp soil=mezher2016 track=beam rail_EI=2.5662e7 modes=1 fmin=2 fmax=15 nf=27 2>/dev/null | cross /dev/stdin)
+isnum "$c1" "$c" "$c4" && awk -v a="$c1" -v b="$c" -v d="$c4" 'BEGIN { exit !(a < b && b < d) }' &&
+    pass track-stiffer-crosses-faster || fail track-stiffer-crosses-faster "EI/2 $c1, EI $c, 2 EI $c4 m/s"
+# the crossing converges in the frequency step: each halving of the step moves it less, by 1e-5 at 1/16 Hz
+for n in 5 9 17 33 65; do pvdisp soil=mezher2016 track=beam modes=1 fmin=5 fmax=9 nf=$n 2>/dev/null | cross /dev/stdin; done > conv.txt
+awk '{ c[NR] = $1 } END { if (NR != 5) exit 1; for (i = 1; i < 4; i++) { d = c[i] - c[5]; e = c[i + 1] - c[5]; if (d < 0) d = -d; if (e < 0) e = -e; if (!(e < d)) exit 1 }
+    d = (c[4] - c[5]) / c[5]; if (d < 0) d = -d; exit !(d < 2e-5) }' conv.txt && pass track-crossing-converges-in-the-step ||
+    fail track-crossing-converges-in-the-step "$(tr '\n' ' ' < conv.txt)"
+check track-frame-output sh -c 'pvdisp soil=crust nf=3 track=ballasted format=frame | pvinfo | grep -q "disp.track_crossing="'
+refuse pvdisp-track-key-without-track 2 "pvdisp: rail_EI= needs track=" pvdisp rail_EI=1e7
+refuse pvdisp-track-unknown 2 "track" pvdisp track=nosuch
+refuse pvdisp-track-ballast-needs-width 2 "ballast_h > 0" pvdisp track=slab ballast_h=0.3 nf=2
