@@ -8,6 +8,7 @@
 
 #include "bldfloor.h"
 #include "textfile.h"
+#include "units.h"
 
 /* The presets are building files, read by the same parser. The FTA figures
  * are its general assessment's adjustments (Hanson, Towers & Meister 2006,
@@ -76,10 +77,12 @@ static int word_count(char *line, char **w, int cap)
 
 static int number(const char *w, const char *what, double lo, double hi, double *v, pv_err *err)
 {
-    char *end;
-    *v = strtod(w, &end);
-    if (end == w || *end || !isfinite(*v))
-        return pv_fail(err, PV_ERR_USAGE, "%s '%s' is not a number", what, w);
+    /* the project's one number reader: no hex float (0x10), inf, nan or underflow */
+    int rc = pv_parse_decimal(w, v);
+    if (rc == PV_DEC_RANGE)
+        return pv_fail(err, PV_ERR_USAGE, "%s '%s' is out of the range of a double", what, w);
+    if (rc != PV_DEC_OK)
+        return pv_fail(err, PV_ERR_USAGE, "%s '%s' is not a decimal number (no hex, inf or nan)", what, w);
     if (*v < lo || *v > hi)
         return pv_fail(err, PV_ERR_USAGE, "%s %g is outside [%g, %g]", what, *v, lo, hi);
     return 0;
@@ -150,6 +153,8 @@ static int line_fn(char *line, void *ctx, pv_err *err)
         return pv_fail(err, PV_ERR_USAGE, "too many words");
     const char *k = w[0];
     if (!strcmp(k, "name")) {
+        if (e->name[0])
+            return pv_fail(err, PV_ERR_USAGE, "name given twice");
         if (arity(n, 2, "name", "one word", err))
             return -1;
         if (strlen(w[1]) >= sizeof e->name)

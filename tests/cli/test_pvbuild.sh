@@ -98,7 +98,7 @@ check output-receiver sh -c "pvinfo fl.pv | grep -q 'receiver   n=1      names=y
 check output-meta sh -c "pvinfo fl.pv | grep -q 'building.grade=S' && pvinfo fl.pv | grep -q 'building.at=floor 0'"
 
 # pvassess takes the floor's histories like any other
-printf 'passage train=paper5 speed=100km/h day=40 night=4 history=%s\n' fl.pv > t.tt
+printf 'passage train=single speed=100km/h day=40 night=4 history=%s\n' fl.pv > t.tt
 run pvassess timetable=t.tt
 expect pvassess-reads-floor 0
 check pvassess-floor-column has "$T/out" "y16:z0"
@@ -120,6 +120,16 @@ refuse floor-storeys 2 "floor=2: a building of storeys=2" pvbuild floor=2 storey
 printf 'name x\nfoundation 17 -2 M\n' > bad.bld
 refuse building-file-line 2 "bad.bld:2: band '17'" pvbuild model=empirical building=bad.bld ff.pv
 refuse building-missing 2 "nosuch.bld" pvbuild model=empirical building=nosuch.bld ff.pv
+# a building file's numbers are plain decimals, as in every other text format (0x10 is not 16)
+printf 'name x\nfoundation all 0x10 M\n' > hex.bld
+refuse building-file-hex 2 "hex.bld:2: foundation dB '0x10' is not a decimal number" pvbuild model=empirical building=hex.bld ff.pv
+printf 'name x\nfloor 20 0x0.1p0 M\n' > hexz.bld
+refuse building-file-hex-damping 2 "hexz.bld:2: floor damping ratio '0x0.1p0' is not a decimal number" pvbuild model=empirical building=hexz.bld ff.pv
+printf 'name x\nfoundation all 1e-400 M\n' > tiny.bld
+refuse building-file-underflow 2 "tiny.bld:2: foundation dB '1e-400' is out of the range" pvbuild model=empirical building=tiny.bld ff.pv
+# a record given twice is refused, the name too (the report would carry the last one silently)
+printf 'name x\nname y\n' > twice.bld
+refuse building-file-name-twice 2 "twice.bld:2: name given twice" pvbuild model=empirical building=twice.bld ff.pv
 pvkernel speed=100km/h modes=4 nq=128 window=8 accuracy=1 y=16 hydraulic=permeable tol=5e-2 |
     pvcouple embankment=paper-stiff | pvload train=paper5 | pvifft components=pf warn=n > pf.pv
 refuse pf-component 2 "component 'pf' has no building transfer" pvbuild width=8 pf.pv
