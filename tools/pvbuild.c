@@ -434,7 +434,7 @@ int main(int argc, char **argv)
     long k = 0;
     while ((rc = pv_read(rd, &h.f, &err)) == 1) {
         snprintf(h.where, sizeof h.where, "%s frame %ld", name, k++);
-        if (pv_history_load(&h, tool.name, &err))
+        if (pv_history_load(&h, h.where, &err)) /* a frame of another kind: "FILE frame K needs ..." */
             pv_tool_die(&tool, &err);
         if (table) {
             print_bands(&jb, &h);

@@ -141,6 +141,13 @@ pvkernel speed=100km/h modes=4 nq=128 window=8 accuracy=1 y=16 z=2 hydraulic=per
 pvcat 'set=receivers.z=1,2,-0.5,-0.5' deep.pv > deep2.pv
 refuse no-surface-receiver 2 "no receiver at the surface" pvbuild width=8 deep2.pv
 refuse empty 3 "no frames" sh -c ': | pvbuild'
+# a stream that is not histories, or turns into another kind: the error names the file and frame
+pvkernel speed=100km/h modes=4 nq=16 window=8 accuracy=1 y=16 hydraulic=permeable tol=5e-2 > kern.pv
+refuse ground-stream 3 "kern.pv frame 0 needs a 'history' frame, got a 'ground' frame" pvbuild width=8 kern.pv
+cat one.pv kern.pv > then-ground.pv
+# (a streaming tool: frame 0, a whole history, may have gone out before; the status says the stream failed)
+run pvbuild width=8 then-ground.pv
+expect history-then-ground 3 "pvbuild: then-ground.pv frame 1 needs a 'history' frame, got a 'ground' frame"
 
 # every parameter documented in docs/BUILDING.md as `name=`
 pvbuild -h > help.txt
