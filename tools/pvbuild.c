@@ -401,8 +401,9 @@ static void show_building(const pv_args *a)
     pv_err err = {0};
     const char *name = pv_get_string(a, "building");
     const char *t = pv_bld_emp_preset_text(name);
-    char *text = NULL;
-    if (!t && pv_text_file_read(name, "building=", &text, &err))
+    char *text = NULL, what[1024];
+    snprintf(what, sizeof what, "building=%s (a file, or a preset: %s)", name, pv_bld_emp_preset_names());
+    if (!t && pv_text_file_read(name, what, &text, &err))
         pv_tool_die(&tool, &err);
     if (fputs(t ? t : text, stdout) == EOF || fflush(stdout))
         pv_tool_write_error(&tool, errno, "<stdout>");

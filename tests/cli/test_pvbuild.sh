@@ -120,6 +120,7 @@ refuse floor-storeys 2 "floor=2: a building of storeys=2" pvbuild floor=2 storey
 printf 'name x\nfoundation 17 -2 M\n' > bad.bld
 refuse building-file-line 2 "bad.bld:2: band '17'" pvbuild model=empirical building=bad.bld ff.pv
 refuse building-missing 2 "nosuch.bld" pvbuild model=empirical building=nosuch.bld ff.pv
+refuse show-missing 2 "building=nosuch.bld (a file, or a preset: none," pvbuild show=y building=nosuch.bld
 # a building file's numbers are plain decimals, as in every other text format (0x10 is not 16)
 printf 'name x\nfoundation all 0x10 M\n' > hex.bld
 refuse building-file-hex 2 "hex.bld:2: foundation dB '0x10' is not a decimal number" pvbuild model=empirical building=hex.bld ff.pv
