@@ -380,9 +380,11 @@ static void print_bands(job *jb, pv_history *h)
     set_model(jb, h, &m, &V);
     int floor = jb->floor < 0 ? 0 : jb->floor;
     printf("# pvbuild print=bands: transfer from the free field (uniform across the footprint), dB; vertical\n"
-           "# physical: length %g width %g mass %g, passage %s, floor %d (f0 %g Hz, zeta %g); empirical: %s (grade %c)\n"
+           "# physical: length %g width %g mass %g, passage %s, floor %d (f0 %g Hz, zeta %g), hydraulic %s%s; "
+           "empirical: %s (grade %c)\n"
            "# f[Hz] f_nominal[Hz] physical_foundation physical_floor empirical_foundation empirical_floor\n",
-           2 * jb->F.a, 2 * jb->F.b, jb->F.mass, m.V > 0 ? "J0(w a/V)" : "off", floor, m.f0, m.zeta, jb->emp.name,
+           2 * jb->F.a, 2 * jb->F.b, jb->F.mass, m.V > 0 ? "J0(w a/V)" : "off", floor, m.f0, m.zeta,
+           h->ca.ax[3].labels[0], h->nh > 1 ? " (the first of the stream's cases)" : "", jb->emp.name,
            pv_bld_emp_grade(&jb->emp, floor));
     for (int b = 0; b < PV_NBANDS; b++) {
         m.floor = -1;

@@ -114,6 +114,11 @@ pvbuild show=y building=de-strip-concrete > de.txt
 pvbuild model=empirical building=de.txt ff.pv > de.pv
 check show-roundtrip sh -c "pvinfo de.pv | grep -q 'building.file=de-strip-concrete'"
 
+# print=bands: one table, for the stream's first hydraulic case, which the header names
+pvbuild print=bands width=8 length=10 mass=2e5 storeys=2 floor=1 ff.pv > bands.txt
+check bands-rows sh -c "test \$(grep -vc '^#' bands.txt) -eq 20"
+check bands-names-hydraulic-case sh -c "grep -q '^# physical: .*hydraulic permeable' bands.txt"
+
 # misuse
 refuse nodes 2 "give pvkernel y=" pvbuild width=6 ff.pv
 refuse floor-storeys 2 "floor=2: a building of storeys=2" pvbuild floor=2 storeys=2 ff.pv
