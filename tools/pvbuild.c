@@ -380,9 +380,11 @@ static void print_bands(job *jb, pv_history *h)
     set_model(jb, h, &m, &V);
     int floor = jb->floor < 0 ? 0 : jb->floor;
     printf("# pvbuild print=bands: transfer from the free field (uniform across the footprint), dB; vertical\n"
-           "# physical: length %g width %g mass %g, passage %s, floor %d (f0 %g Hz, zeta %g); empirical: %s (grade %c)\n"
+           "# physical: length %g width %g mass %g, passage %s, floor %d (f0 %g Hz, zeta %g), hydraulic %s%s; "
+           "empirical: %s (grade %c)\n"
            "# f[Hz] f_nominal[Hz] physical_foundation physical_floor empirical_foundation empirical_floor\n",
-           2 * jb->F.a, 2 * jb->F.b, jb->F.mass, m.V > 0 ? "J0(w a/V)" : "off", floor, m.f0, m.zeta, jb->emp.name,
+           2 * jb->F.a, 2 * jb->F.b, jb->F.mass, m.V > 0 ? "J0(w a/V)" : "off", floor, m.f0, m.zeta,
+           h->ca.ax[3].labels[0], h->nh > 1 ? " (the first of the stream's cases)" : "", jb->emp.name,
            pv_bld_emp_grade(&jb->emp, floor));
     for (int b = 0; b < PV_NBANDS; b++) {
         m.floor = -1;
@@ -401,8 +403,9 @@ static void show_building(const pv_args *a)
     pv_err err = {0};
     const char *name = pv_get_string(a, "building");
     const char *t = pv_bld_emp_preset_text(name);
-    char *text = NULL;
-    if (!t && pv_text_file_read(name, "building=", &text, &err))
+    char *text = NULL, what[1024];
+    snprintf(what, sizeof what, "building=%s (a file, or a preset: %s)", name, pv_bld_emp_preset_names());
+    if (!t && pv_text_file_read(name, what, &text, &err))
         pv_tool_die(&tool, &err);
     if (fputs(t ? t : text, stdout) == EOF || fflush(stdout))
         pv_tool_write_error(&tool, errno, "<stdout>");
@@ -434,7 +437,7 @@ int main(int argc, char **argv)
     long k = 0;
     while ((rc = pv_read(rd, &h.f, &err)) == 1) {
         snprintf(h.where, sizeof h.where, "%s frame %ld", name, k++);
-        if (pv_history_load(&h, tool.name, &err))
+        if (pv_history_load(&h, h.where, &err)) /* a frame of another kind: "FILE frame K needs ..." */
             pv_tool_die(&tool, &err);
         if (table) {
             print_bands(&jb, &h);

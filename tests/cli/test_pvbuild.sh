@@ -114,12 +114,28 @@ pvbuild show=y building=de-strip-concrete > de.txt
 pvbuild model=empirical building=de.txt ff.pv > de.pv
 check show-roundtrip sh -c "pvinfo de.pv | grep -q 'building.file=de-strip-concrete'"
 
+# print=bands: one table, for the stream's first hydraulic case, which the header names
+pvbuild print=bands width=8 length=10 mass=2e5 storeys=2 floor=1 ff.pv > bands.txt
+check bands-rows sh -c "test \$(grep -vc '^#' bands.txt) -eq 20"
+check bands-names-hydraulic-case sh -c "grep -q '^# physical: .*hydraulic permeable' bands.txt"
+
 # misuse
 refuse nodes 2 "give pvkernel y=" pvbuild width=6 ff.pv
 refuse floor-storeys 2 "floor=2: a building of storeys=2" pvbuild floor=2 storeys=2 ff.pv
 printf 'name x\nfoundation 17 -2 M\n' > bad.bld
 refuse building-file-line 2 "bad.bld:2: band '17'" pvbuild model=empirical building=bad.bld ff.pv
 refuse building-missing 2 "nosuch.bld" pvbuild model=empirical building=nosuch.bld ff.pv
+refuse show-missing 2 "building=nosuch.bld (a file, or a preset: none," pvbuild show=y building=nosuch.bld
+# a building file's numbers are plain decimals, as in every other text format (0x10 is not 16)
+printf 'name x\nfoundation all 0x10 M\n' > hex.bld
+refuse building-file-hex 2 "hex.bld:2: foundation dB '0x10' is not a decimal number" pvbuild model=empirical building=hex.bld ff.pv
+printf 'name x\nfloor 20 0x0.1p0 M\n' > hexz.bld
+refuse building-file-hex-damping 2 "hexz.bld:2: floor damping ratio '0x0.1p0' is not a decimal number" pvbuild model=empirical building=hexz.bld ff.pv
+printf 'name x\nfoundation all 1e-400 M\n' > tiny.bld
+refuse building-file-underflow 2 "tiny.bld:2: foundation dB '1e-400' is out of the range" pvbuild model=empirical building=tiny.bld ff.pv
+# a record given twice is refused, the name too (the report would carry the last one silently)
+printf 'name x\nname y\n' > twice.bld
+refuse building-file-name-twice 2 "twice.bld:2: name given twice" pvbuild model=empirical building=twice.bld ff.pv
 pvkernel speed=100km/h modes=4 nq=128 window=8 accuracy=1 y=16 hydraulic=permeable tol=5e-2 |
     pvcouple embankment=paper-stiff | pvload train=paper5 | pvifft components=pf warn=n > pf.pv
 refuse pf-component 2 "component 'pf' has no building transfer" pvbuild width=8 pf.pv
@@ -131,6 +147,13 @@ pvkernel speed=100km/h modes=4 nq=128 window=8 accuracy=1 y=16 z=2 hydraulic=per
 pvcat 'set=receivers.z=1,2,-0.5,-0.5' deep.pv > deep2.pv
 refuse no-surface-receiver 2 "no receiver at the surface" pvbuild width=8 deep2.pv
 refuse empty 3 "no frames" sh -c ': | pvbuild'
+# a stream that is not histories, or turns into another kind: the error names the file and frame
+pvkernel speed=100km/h modes=4 nq=16 window=8 accuracy=1 y=16 hydraulic=permeable tol=5e-2 > kern.pv
+refuse ground-stream 3 "kern.pv frame 0 needs a 'history' frame, got a 'ground' frame" pvbuild width=8 kern.pv
+cat one.pv kern.pv > then-ground.pv
+# (a streaming tool: frame 0, a whole history, may have gone out before; the status says the stream failed)
+run pvbuild width=8 then-ground.pv
+expect history-then-ground 3 "pvbuild: then-ground.pv frame 1 needs a 'history' frame, got a 'ground' frame"
 
 # every parameter documented in docs/BUILDING.md as `name=`
 pvbuild -h > help.txt
