@@ -298,6 +298,29 @@ static void keep_failure(const char *out, const char *id, const char *tmp, char 
         snprintf(where, len, "%s", tmp);
 }
 
+/* A folder cases/ID without its result.txt (deleted, a copy cut short) is
+ * not a complete case but would block the rename of every rerun: it is
+ * moved into the case's temporary folder and removed, and the new result
+ * takes its place. */
+static int rename_over_incomplete(const pv_plan *p, size_t c, const char *out, const char *tmp, const char *done)
+{
+    if (!rename(tmp, done))
+        return 0;
+    int e = errno;
+    if ((e != ENOTEMPTY && e != EEXIST) || pv_case_state_of(p, c, out) == PV_CASE_COMPLETE) {
+        errno = e;
+        return -1;
+    }
+    char aside[8300];
+    snprintf(aside, sizeof aside, "%s.incomplete", tmp);
+    if (rename(done, aside) && errno != ENOENT) {
+        errno = e;
+        return -1;
+    }
+    pv_rm_rf(aside);
+    return rename(tmp, done);
+}
+
 int pv_case_run(const pv_plan *p, size_t c, const char *out, const char *bindir, int *skipped, pv_err *err)
 {
     char cases[4200], done[4300], lock[4300], tmp[4600], host[256] = "";
@@ -334,7 +357,7 @@ int pv_case_run(const pv_plan *p, size_t c, const char *out, const char *bindir,
         return pv_fail(err, PV_ERR_RUNTIME, "case %s (number %zu) failed: %s; its log: %s/log", p->id[c], c,
                        why.msg, where);
     }
-    int renamed = rename(tmp, done), e = errno;
+    int renamed = rename_over_incomplete(p, c, out, tmp, done), e = errno;
     if (renamed)
         pv_rm_rf(tmp);
     rmdir(lock); /* when no other run of the case is in it */

@@ -104,3 +104,13 @@ refuse bad-study-file-line 2 "bad.study:3: random needs 'NAME = ...'" pvstudy pl
 # the worst case: extremes.csv names the largest value of the table and its case
 wmax=$(awk -F, 'NR > 1 && ($4 > m || NR == 2) { m = $4; id = $1 } END { print id, m }' "$T/a/table.csv")
 check extremes-worst-case test "$(awk -F, '$1 == "uz_perm" { print $6, $5 }' "$T/a/extremes.csv")" = "$wmax"
+
+# a case folder without its result.txt (deleted, or a copy cut short) is not
+# complete: the rerun computes the case again and replaces the folder, not
+# "cannot rename ...: Directory not empty" on every rerun for ever
+printf 'axis s = 1,2\nrun echo ${s} > f\nresult r = cat f\n' > broken.study
+pvstudy run broken.study out="$T/br" cores=1 > /dev/null 2>&1
+bid=$(pvstudy plan broken.study out="$T/br" | awk '$1 == 1 { print $2 }')
+rm -f "$T/br/cases/$bid/result.txt"
+run pvstudy run broken.study out="$T/br" cores=1
+check broken-case-folder-rerun test "$rc" = 0 -a "$(cat "$T/br/cases/$bid/result.txt" 2> /dev/null | tail -1)" = "r 2"
