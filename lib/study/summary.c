@@ -43,12 +43,22 @@ static size_t samples_of(const pv_plan *p, const pv_results *r, size_t g, size_t
 
 static void pct_name(double pth, char *buf, size_t len) { snprintf(buf, len, "p%g", 100 * pth); }
 
+/* ",v" of each value; an undefined one (the sd and its intervals of one
+ * sample) is an empty cell, never a 'nan' taken for a number. */
+static void write_cells(FILE *fp, const double *v, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        isfinite(v[i]) ? fprintf(fp, ",%.10g", v[i]) : fputc(',', fp);
+    fputc('\n', fp);
+}
+
 static void write_stats_row(FILE *fp, const char *prefix, const char *name, const pv_stats *st, double p05,
                             double p50)
 {
-    fprintf(fp, "%s%s,%zu,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", prefix,
-            name, st->n, st->mean, st->sd, st->mean_lo, st->mean_hi, p05, p50, st->pval, st->p_lo, st->p_hi,
-            st->mksd, st->mksd_lo, st->mksd_hi);
+    const double v[] = {st->mean,  st->sd,   st->mean_lo, st->mean_hi, p05,         p50,
+                        st->pval,  st->p_lo, st->p_hi,    st->mksd,    st->mksd_lo, st->mksd_hi};
+    fprintf(fp, "%s%s,%zu", prefix, name, st->n);
+    write_cells(fp, v, sizeof v / sizeof *v);
 }
 
 /* The sample counts of the convergence table: 10, 20, 50, 100, ... and n. */
@@ -71,8 +81,9 @@ static void write_convergence(FILE *fp, const char *prefix, const char *name, do
         pv_stats st;
         memcpy(y, x, m * sizeof *y);
         pv_stats_compute(y, m, pth, k, &st);
-        fprintf(fp, "%s%s,%zu,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", prefix, name, m, st.mean,
-                st.mean_lo, st.mean_hi, st.pval, st.p_lo, st.p_hi, st.mksd, st.mksd_lo, st.mksd_hi);
+        const double v[] = {st.mean, st.mean_lo, st.mean_hi, st.pval, st.p_lo, st.p_hi, st.mksd, st.mksd_lo, st.mksd_hi};
+        fprintf(fp, "%s%s,%zu", prefix, name, m);
+        write_cells(fp, v, sizeof v / sizeof *v);
         if (m == n)
             break;
     }
@@ -114,6 +125,7 @@ int pv_results_stats(const pv_plan *p, const pv_results *r, double pth, double k
     }
     free(x);
     free(y);
-    int rc = fclose(fc) ? pv_fail(err, PV_ERR_RUNTIME, "cannot write %s", conv_path) : 0;
-    return fclose(fs) || rc ? pv_fail(err, PV_ERR_RUNTIME, "cannot write %s", stats_path) : 0;
+    int cbad = ferror(fc), sbad = ferror(fs); /* a write that failed before the last flush */
+    int rc = (fclose(fc) | cbad) ? pv_fail(err, PV_ERR_RUNTIME, "cannot write %s", conv_path) : 0;
+    return (fclose(fs) | sbad) || rc ? pv_fail(err, PV_ERR_RUNTIME, "cannot write %s", stats_path) : 0;
 }

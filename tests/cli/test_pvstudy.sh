@@ -114,3 +114,13 @@ bid=$(pvstudy plan broken.study out="$T/br" | awk '$1 == 1 { print $2 }')
 rm -f "$T/br/cases/$bid/result.txt"
 run pvstudy run broken.study out="$T/br" cores=1
 check broken-case-folder-rerun test "$rc" = 0 -a "$(cat "$T/br/cases/$bid/result.txt" 2> /dev/null | tail -1)" = "r 2"
+
+# one sample (samples 1, or partial=y with one case of a combination): the
+# sd and the intervals that need it are undefined, so their cells are empty,
+# never a silent 'nan' in stats.csv or convergence.csv
+printf 'random a = normal 1 0.1\nsamples 1\nrun true\nresult r = echo ${a}\n' > one.study
+pvstudy run one.study out="$T/one" cores=1 > /dev/null 2>&1
+run pvstudy collect one.study out="$T/one"
+nans=$(cat "$T/one/stats.csv" "$T/one/convergence.csv" 2> /dev/null | grep -ci nan)
+row=$(awk -F, 'NR == 2 { print $2, ($4 == "" ? "empty" : $4), ($3 == $8) }' "$T/one/stats.csv" 2> /dev/null)
+check one-sample-no-nan test "$rc" = 0 -a -s "$T/one/convergence.csv" -a "$nans" = 0 -a "$row" = "1 empty 1"
