@@ -12,6 +12,13 @@
 
 int pv_study_quantity(const char *text, double *out, pv_err *err)
 {
+    int kind;
+    return pv_study_quantity_kind(text, out, &kind, err);
+}
+
+int pv_study_quantity_kind(const char *text, double *out, int *kind, pv_err *err)
+{
+    *kind = -1; /* a percentage */
     size_t n = pv_number_span(text);
     if (!n)
         return pv_fail(err, PV_ERR_USAGE, "'%.60s' is not a number", text);
@@ -26,7 +33,7 @@ int pv_study_quantity(const char *text, double *out, pv_err *err)
     }
     for (int u = PV_U_NONE; u <= PV_U_INERTIA; u++) {
         pv_err e2;
-        if (pv_parse_quantity(text, (pv_unit)u, out, &e2) == 0)
+        if (pv_parse_quantity(text, (pv_unit)u, out, &e2) == 0 && (*kind = u) >= 0)
             return isfinite(*out) ? 0 : pv_fail(err, PV_ERR_USAGE, "'%.60s' is out of range", text);
     }
     return pv_fail(err, PV_ERR_USAGE, "'%.60s': not a number with a known unit", text);
@@ -62,22 +69,30 @@ static int push(pv_value **v, size_t *n, size_t *cap, const char *text, double n
 }
 
 /* One number as typed (with suffix, or the list's default suffix). */
-static int push_number(pv_value **v, size_t *n, size_t *cap, const char *item, const char *suffix, pv_err *err)
+/* *kind: the quantity of the axis's first number (-2 before it); every
+ * other number must be of it (1m,2km/h is a typing error, not two cases). */
+static int push_number(pv_value **v, size_t *n, size_t *cap, const char *item, const char *suffix, int *kind,
+                       pv_err *err)
 {
     char buf[128], exact[32];
     int bare = pv_number_span(item) == strlen(item);
     if (snprintf(buf, sizeof buf, "%s%s", item, bare ? suffix : "") >= (int)sizeof buf)
         return pv_fail(err, PV_ERR_USAGE, "'%.40s...' is too long", item);
     double x;
-    if (pv_study_quantity(buf, &x, err))
+    int k;
+    if (pv_study_quantity_kind(buf, &x, &k, err))
         return -1;
+    if (*kind != -2 && k != *kind)
+        return pv_fail(err, PV_ERR_USAGE, "'%.40s' is not of the unit of the axis's first number", buf);
+    *kind = k;
     pv_fmt_exact(exact, sizeof exact, x);
     return push(v, n, cap, exact, x, err);
 }
 
 /* from:to:step, every number in the typed unit, so that 70:250:10km/h gives
  * exactly what 70km/h, 80km/h, ... give */
-static int push_range(pv_value **v, size_t *n, size_t *cap, char *item, const char *suffix, pv_err *err)
+static int push_range(pv_value **v, size_t *n, size_t *cap, char *item, const char *suffix, int *kind,
+                      pv_err *err)
 {
     char *part[3];
     int np = 0;
@@ -98,13 +113,16 @@ static int push_range(pv_value **v, size_t *n, size_t *cap, char *item, const ch
         a[i] = strtod(part[i], NULL);
     }
     double span = (a[1] - a[0]) / a[2];
-    if (!(a[2] != 0) || !isfinite(span) || span < -1e-9 || span > PV_STUDY_VALUES_MAX)
+    if (!(a[2] != 0) || !isfinite(span) || span < -1e-9)
         return pv_fail(err, PV_ERR_USAGE, "range %g:%g:%g: the step must lead from FROM to TO", a[0], a[1], a[2]);
+    if (span >= PV_STUDY_VALUES_MAX)
+        return pv_fail(err, PV_ERR_USAGE, "range %g:%g:%g gives more than %d values", a[0], a[1], a[2],
+                       PV_STUDY_VALUES_MAX);
     size_t count = (size_t)floor(span + 1e-9) + 1;
     for (size_t i = 0; i < count; i++) {
         char num[64];
         snprintf(num, sizeof num, "%.15g", a[0] + (double)i * a[2]);
-        if (push_number(v, n, cap, num, suffix, err))
+        if (push_number(v, n, cap, num, suffix, kind, err))
             return -1;
     }
     return 0;
@@ -127,7 +145,7 @@ static int parse_items(const char *text, pv_value **v, size_t *n, size_t *cap, p
     char *copy = strdup(text);
     if (!copy)
         return pv_fail(err, PV_ERR_RUNTIME, "out of memory");
-    int rc = 0;
+    int rc = 0, kind = -2;
     for (char *item = copy, *c; item && !rc; item = c) {
         if ((c = strchr(item, ',')))
             *c++ = 0;
@@ -139,9 +157,9 @@ static int parse_items(const char *text, pv_value **v, size_t *n, size_t *cap, p
         if (!*item)
             rc = pv_fail(err, PV_ERR_USAGE, "an empty value in '%.60s'", text);
         else if (pv_number_span(item) && strchr(item, ':'))
-            rc = push_range(v, n, cap, item, suffix, err);
+            rc = push_range(v, n, cap, item, suffix, &kind, err);
         else if (pv_number_span(item))
-            rc = push_number(v, n, cap, item, suffix, err);
+            rc = push_number(v, n, cap, item, suffix, &kind, err);
         else if (!plain_text(item))
             rc = pv_fail(err, PV_ERR_USAGE, "'%.40s' is neither a number nor a plain word "
                          "(letters, digits and _.+-/:@%%)", item);

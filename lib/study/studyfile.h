@@ -81,5 +81,7 @@ const char *pv_study_measure(const pv_study *s, size_t i, char *buf, size_t len)
 /* A number with an optional unit of any dimension ("250km/h", "20%",
  * "1.5m"), into SI; what names it in messages. */
 int pv_study_quantity(const char *text, double *out, pv_err *err);
+/* the same, and the quantity it was read as (a pv_unit; -1: a percentage) */
+int pv_study_quantity_kind(const char *text, double *out, int *kind, pv_err *err);
 
 #endif

@@ -57,6 +57,8 @@ static void test_errors(void)
         {"axis v = 1,2\nset p = ${p}\nrun x ${v} ${p}\nresult r = echo 1\n", "in a loop"},
         {"axis v = a;b\nrun x ${v}\nresult r = echo 1\n", "neither a number nor a plain word"},
         {"axis here = 1\nrun x\nresult r = echo 1\n", "not a valid name"},
+        {"axis v = 1m,2km/h\nrun x ${v}\nresult r = echo 1\n", "t.study:1: '2km/h' is not of the unit of the axis's first number"},
+        {"axis v = 0:1e7:1\nrun x ${v}\nresult r = echo 1\n", "t.study:1: range 0:1e+07:1 gives more than 100000 values"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char name[32];
