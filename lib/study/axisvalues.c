@@ -261,6 +261,23 @@ static int spread(const char *w, double mean, double *out, int of_mean, pv_err *
     return 0;
 }
 
+/* The numbers of a distribution typed with units are of one quantity
+ * (normal 1m/s 2MPa is a typing error); bare numbers and P% go with any. */
+static int same_quantity(char **w, int n, int skip, pv_err *err)
+{
+    int first = -2;
+    for (int i = 1; i < n; i++) {
+        double x;
+        int k;
+        if (i == 3 || i == skip || pv_study_quantity_kind(w[i], &x, &k, err) || k <= PV_U_NONE)
+            continue;
+        if (first != -2 && k != first)
+            return pv_fail(err, PV_ERR_USAGE, "'%.40s' is not of the unit of the distribution's other numbers", w[i]);
+        first = k;
+    }
+    return 0;
+}
+
 int pv_dist_parse(const char *text, pv_dist *d, pv_err *err)
 {
     char buf[512], *w[8];
@@ -292,6 +309,8 @@ int pv_dist_parse(const char *text, pv_dist *d, pv_err *err)
                                    : spread(w[2], d->a, &d->b, d->kind == PV_DIST_NORMAL, err))
         return -1;
     if (n == 6 && (pv_study_quantity(w[4], &d->lo, err) || pv_study_quantity(w[5], &d->hi, err)))
+        return -1;
+    if (same_quantity(w, n, d->kind == PV_DIST_LOGNORMAL ? 2 : 0, err))
         return -1;
     return pv_dist_check(d, err);
 }

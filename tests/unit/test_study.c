@@ -59,6 +59,8 @@ static void test_errors(void)
         {"axis here = 1\nrun x\nresult r = echo 1\n", "not a valid name"},
         {"axis v = 1m,2km/h\nrun x ${v}\nresult r = echo 1\n", "t.study:1: '2km/h' is not of the unit of the axis's first number"},
         {"axis v = 0:1e7:1\nrun x ${v}\nresult r = echo 1\n", "t.study:1: range 0:1e+07:1 gives more than 100000 values"},
+        {"random a = normal 1m/s 2MPa\nsamples 2\nrun x ${a}\nresult r = echo 1\n", "t.study:1: '2MPa' is not of the unit"},
+        {"random a = normal 1m 10% truncate 0.5km/h 2m\nsamples 2\nrun x ${a}\nresult r = echo 1\n", "t.study:1: '0.5km/h' is not of the unit"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char name[32];
