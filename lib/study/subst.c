@@ -10,7 +10,7 @@
 #include "plan.h"
 #include "units.h"
 
-#define DEPTH_MAX 8 /* set parameters referring to set parameters */
+#define DEPTH_MAX 16 /* set parameters referring to set parameters (each may double the text) */
 
 typedef struct {
     char *b;
@@ -40,6 +40,7 @@ typedef struct {
     size_t c;
     const char *here_word;
     int depth;
+    int stack[DEPTH_MAX]; /* the set parameters being substituted: a loop is one of them again */
     const char *s; /* the expression, at the parse position */
     pv_err *err;
 } evaluator;
@@ -65,10 +66,13 @@ static int name_text(evaluator *ev, const char *name, strbuf *out, double *num)
     if (v < 0)
         return pv_fail(ev->err, PV_ERR_USAGE, "${%s}: no axis or parameter of that name", name);
     if (p->s->var[v].kind == PV_VAR_SET) {
+        for (int i = 0; i < ev->depth; i++)
+            if (ev->stack[i] == v)
+                return pv_fail(ev->err, PV_ERR_USAGE, "${%s}: parameters refer to each other in a loop", name);
         if (ev->depth >= DEPTH_MAX)
-            return pv_fail(ev->err, PV_ERR_USAGE, "${%s}: parameters refer to each other in a loop", name);
+            return pv_fail(ev->err, PV_ERR_USAGE, "${%s}: set parameters nested more than %d deep", name, DEPTH_MAX);
         size_t start = out->n;
-        ev->depth++;
+        ev->stack[ev->depth++] = v;
         int rc = subst(ev, p->s->var[v].values[0].text, out);
         ev->depth--;
         pv_err e2;
@@ -258,7 +262,7 @@ static int subst(evaluator *ev, const char *text, strbuf *out)
 
 int pv_plan_subst(const pv_plan *p, size_t c, const char *text, const char *here_word, char **out, pv_err *err)
 {
-    evaluator ev = {p, c, here_word, 0, NULL, err};
+    evaluator ev = {p, c, here_word, 0, {0}, NULL, err};
     strbuf sb = {0};
     *out = NULL;
     if (sb_add(&sb, "", 0))

@@ -61,6 +61,8 @@ static void test_errors(void)
         {"axis v = 0:1e7:1\nrun x ${v}\nresult r = echo 1\n", "t.study:1: range 0:1e+07:1 gives more than 100000 values"},
         {"random a = normal 1m/s 2MPa\nsamples 2\nrun x ${a}\nresult r = echo 1\n", "t.study:1: '2MPa' is not of the unit"},
         {"random a = normal 1m 10% truncate 0.5km/h 2m\nsamples 2\nrun x ${a}\nresult r = echo 1\n", "t.study:1: '0.5km/h' is not of the unit"},
+        {"set p0 = 1\nset p1 = ${p0}\nset p2 = ${p1}\nset p3 = ${p2}\nset p4 = ${p3}\nset p5 = ${p4}\nset p6 = ${p5}\nset p7 = ${p6}\nset p8 = ${p7}\nset p9 = ${p8}\nset p10 = ${p9}\nset p11 = ${p10}\nset p12 = ${p11}\nset p13 = ${p12}\nset p14 = ${p13}\nset p15 = ${p14}\nset p16 = ${p15}\nset p17 = ${p16}\nset p18 = ${p17}\nset p19 = ${p18}\nset p20 = ${p19}\naxis v = 1,2\nrun x ${v} ${p20}\nresult r = echo 1\n", "set parameters nested more than 16 deep"},
+        {"set a = ${b}\nset b = x${a}\naxis v = 1,2\nrun x ${v} ${a}\nresult r = echo 1\n", "${a}: parameters refer to each other in a loop"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char name[32];
@@ -68,6 +70,8 @@ static void test_errors(void)
         const char *m = refusal(bad[i].text);
         CHECK(name, *m && strstr(m, bad[i].want), "got '%s', want '%s'", m, bad[i].want);
     }
+    CHECK("set-chain-of-9-plans", !*refusal("set p0 = 1\nset p1 = ${p0}\nset p2 = ${p1}\nset p3 = ${p2}\nset p4 = ${p3}\nset p5 = ${p4}\nset p6 = ${p5}\nset p7 = ${p6}\nset p8 = ${p7}\nset p9 = ${p8}\naxis v = 1,2\nrun x ${v} ${p9}\nresult r = echo 1\n"),
+          "%s", refusal("set p0 = 1\nset p1 = ${p0}\nset p2 = ${p1}\nset p3 = ${p2}\nset p4 = ${p3}\nset p5 = ${p4}\nset p6 = ${p5}\nset p7 = ${p6}\nset p8 = ${p7}\nset p9 = ${p8}\naxis v = 1,2\nrun x ${v} ${p9}\nresult r = echo 1\n"));
 }
 
 static void test_axes(void)
