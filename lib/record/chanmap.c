@@ -1,5 +1,6 @@
 /* Channel maps and units of measured records (chanmap.h). */
 #include "chanmap.h"
+#include "units.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -37,13 +38,11 @@ int pv_receiver_position(const char *name, double *y, double *z)
 {
     if (name[0] != 'y')
         return -1;
-    char *end;
-    *y = strtod(name + 1, &end);
-    if (end == name + 1 || end[0] != ':' || end[1] != 'z')
+    size_t ny, nz; /* the one decimal reader (units.h): y0x10:z0 is no position */
+    if (pv_decimal_read(name + 1, y, &ny) != PV_DEC_OK || name[1 + ny] != ':' || name[2 + ny] != 'z')
         return -1;
-    const char *zs = end + 2;
-    *z = strtod(zs, &end);
-    if (end == zs || *end || !isfinite(*y) || !isfinite(*z) || fabs(*y) > 1e6 || fabs(*z) > 1e6)
+    const char *zs = name + 3 + ny;
+    if (pv_decimal_read(zs, z, &nz) != PV_DEC_OK || zs[nz] || fabs(*y) > 1e6 || fabs(*z) > 1e6)
         return -1;
     return 0;
 }

@@ -8,6 +8,7 @@
  * drift of half a sample from the first time plus i steps, are errors
  * naming FILE:LINE. */
 #include "record.h"
+#include "units.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -165,9 +166,8 @@ static int parse_header(pv_record *r, csv_state *s, const pv_rec_opts *o, pv_err
         return pv_fail(err, PV_ERR_USAGE, "%s:%lu: no column named '%s' (time=)", r->path, s->lineno, o->time_col);
     int numeric = 1;
     for (size_t c = 0; c < n && numeric; c++) {
-        char *end;
-        strtod(names[c], &end);
-        numeric = end != names[c] && !*end;
+        double v;
+        numeric = pv_parse_decimal(names[c], &v) == PV_DEC_OK;
     }
     if (numeric)
         return pv_fail(err, PV_ERR_FORMAT, "%s:%lu: the first line holds numbers: a text record starts with its "
@@ -206,16 +206,20 @@ static int parse_row(pv_record *r, csv_state *s, pv_err *err)
         return pv_fail(err, PV_ERR_FORMAT, "%s:%lu: %s%zu fields where the header has %zu", r->path, s->lineno,
                        over ? "more than " : "", n, s->ncols);
     for (size_t c = 0; c < n; c++) {
+        /* the project's one decimal reader (units.h): no hex, inf, nan or junk */
         char *f = trim(field[c]), *end;
-        errno = 0;
-        double v = strtod(f, &end);
-        if (!*f || *end || end == f)
-            return pv_fail(err, PV_ERR_FORMAT, "%s:%lu: column %zu ('%.40s') is not a number", r->path, s->lineno,
-                           c + 1, f);
-        if (!isfinite(v) || errno == ERANGE)
+        double v;
+        int d = pv_parse_decimal(f, &v);
+        if (d == PV_DEC_OK) {
+            s->row[c] = v;
+            continue;
+        }
+        double t = strtod(f, &end);
+        if (d == PV_DEC_RANGE || (*f && !*end && !isfinite(t)))
             return pv_fail(err, PV_ERR_FORMAT, "%s:%lu: column %zu ('%.40s') is not a finite number", r->path,
                            s->lineno, c + 1, f);
-        s->row[c] = v;
+        return pv_fail(err, PV_ERR_FORMAT, "%s:%lu: column %zu ('%.40s') is not a decimal number", r->path,
+                       s->lineno, c + 1, f);
     }
     return 1;
 }

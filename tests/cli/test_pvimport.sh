@@ -125,8 +125,15 @@ printf 'vz\n1\n2\n' > norate.csv
 refuse csv-needs-a-rate 2 'give rate=' pvimport receiver=y16:z0 norate.csv
 printf 'vz,ux\n1,2\n3\n' > short.csv
 refuse csv-short-row 3 'short.csv:3: 1 fields where the header has 2' pvimport rate=100 receiver=y1:z0 short.csv
+# numbers go through the project's one decimal reader (issue 21, item 4): strtod took 0x10 as 16
+printf 'vz\n1\n0x10\n3\n' > hexval.csv
+refuse csv-hex-value 3 "hexval.csv:3: column 1 ('0x10') is not a decimal number" pvimport rate=100 receiver=y1:z0 hexval.csv
+printf 'vz\n1\n2\n1e400\n' > rangeval.csv
+refuse csv-out-of-range-value 3 "rangeval.csv:4: column 1 ('1e400') is not a finite number" pvimport rate=100 receiver=y1:z0 rangeval.csv
+printf 'vz\n1\n2\n3\n' > plain.csv
+refuse map-hex-receiver 2 "receiver 'y0x10:z0' is not y<Y>:z<Z>" pvimport rate=100 map=vz:vz@y0x10:z0 plain.csv
 printf 't,vz\n0,1\n0.001,x2\n' > word.csv
-refuse csv-not-a-number 3 "word.csv:3: column 2 ('x2') is not a number" pvimport receiver=y1:z0 word.csv
+refuse csv-not-a-number 3 "word.csv:3: column 2 ('x2') is not a decimal number" pvimport receiver=y1:z0 word.csv
 printf '0,1\n0.001,2\n' > noheader.csv
 refuse csv-no-header 3 'the first line holds numbers' pvimport rate=1000 receiver=y1:z0 noheader.csv
 printf 't,vz\n0,1\n0.001,1e999\n' > inf.csv
